@@ -1,0 +1,1 @@
+# Microbenchmarks (Google Benchmark): added with the solver family.

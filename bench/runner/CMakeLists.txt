@@ -1,0 +1,10 @@
+# ikb::runner — scenarios (YAML), trajectories, the control loop, output files, tables.
+add_library(ikb_runner
+  src/figure_eight.cpp
+  src/output.cpp
+  src/run.cpp
+  src/scenario.cpp
+  src/table.cpp)
+add_library(ikb::runner ALIAS ikb_runner)
+target_include_directories(ikb_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ikb_runner PUBLIC ikb::sim ikb::solvers PRIVATE yaml-cpp ikb::options)

@@ -1,0 +1,40 @@
+#pragma once
+// A scenario: everything one run needs, read from one YAML file (scenarios/*.yaml). Defaults
+// are the paper's values; what the paper does not state (Δt, initial posture, approach, DLS λ
+// and threshold) is chosen in the scenario file and said there.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ikb/runner/figure_eight.hpp"
+#include "ikb/solvers/params.hpp"
+#include "ikb/solvers/types.hpp"
+
+namespace ikb {
+
+struct Scenario {
+  std::string name = "figure8";  // the file's stem
+  std::string file;              // where it was read from (for messages)
+  std::string model;             // MJCF path, resolved against the scenario's folder
+  std::string site = "ee";       // end-effector site
+  double dt = 1e-3;              // control period Δt, s (KUKA FRI rate)
+  double duration = 60.0;        // T of eq. 31, s
+  double approach_duration = 2.0;  // s of constant-velocity approach to r_d(0) before t = 0
+  JointVec initial_posture = JointVec::Zero();  // θ at the start of the approach, rad
+  FigureEight trajectory;        // eq. 29
+  double tracking_gain = 0.2;    // g of eq. 30, 1/s
+  double mu_p = 25.0;            // μp of eq. 10, 1/s
+  JointVec H_diagonal = (JointVec() << 1, 1, 1, 1, 0.1, 0.1, 0.1).finished();  // eq. 5
+  std::vector<std::string> solvers{"qp-pdnn", "dls"};
+  SolverOptions solver_options;
+  std::uint64_t seed = 1;        // for the seeded parts of later modes
+
+  // Throws InputError naming `file`, the field and what is allowed.
+  void validate() const;
+};
+
+// Reads and validates a scenario file. Unknown keys, wrong types, NaN/inf and out-of-range
+// values throw InputError with the file, the line, the field and the valid choices.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace ikb

@@ -1,0 +1,123 @@
+#include "ikb/runner/output.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <system_error>
+
+#include "ikb/error.hpp"
+
+namespace ikb {
+namespace fs = std::filesystem;
+namespace {
+
+// Shortest decimal that reads back to the same double.
+void append(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+void append_json(std::string& out, const char* key, double v, bool last = false) {
+  out += "  \"";
+  out += key;
+  out += "\": ";
+  if (std::isfinite(v)) append(out, v); else out += "null";
+  out += last ? "\n" : ",\n";
+}
+
+void append_json(std::string& out, const char* key, const std::string& v) {
+  out += "  \"";
+  out += key;
+  out += "\": \"" + v + "\",\n";
+}
+
+[[noreturn]] void io_error(const fs::path& file, const std::string& what) {
+  throw InputError(file.string() + ": " + what);
+}
+
+}  // namespace
+
+std::string trace_header() {
+  std::string h = "t";
+  for (int i = 1; i <= kDof; ++i) h += ",q" + std::to_string(i);
+  for (int i = 1; i <= kDof; ++i) h += ",dq" + std::to_string(i);
+  return h + ",x,y,z,xd,yd,zd,err,ke";
+}
+
+void write_file_atomic(const fs::path& file, const std::string& content) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) io_error(file, "cannot open for writing");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      io_error(file, "write failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    io_error(file, "cannot rename into place: " + ec.message());
+  }
+}
+
+void write_trace_csv(const fs::path& file, const std::vector<TraceRow>& trace) {
+  std::string out = trace_header() + "\n";
+  out.reserve(out.size() + trace.size() * 420);
+  for (const auto& r : trace) {
+    append(out, r.t);
+    for (int i = 0; i < kDof; ++i) out += ',', append(out, r.q(i));
+    for (int i = 0; i < kDof; ++i) out += ',', append(out, r.dq(i));
+    for (int i = 0; i < 3; ++i) out += ',', append(out, r.x(i));
+    for (int i = 0; i < 3; ++i) out += ',', append(out, r.xd(i));
+    out += ',', append(out, r.err);
+    out += ',', append(out, r.ke);
+    out += '\n';
+  }
+  write_file_atomic(file, out);
+}
+
+std::string summary_json(const Summary& s) {
+  std::string out = "{\n";
+  append_json(out, "solver", s.solver);
+  append_json(out, "scenario", s.scenario);
+  append_json(out, "k", s.k);
+  append_json(out, "dt", s.dt);
+  append_json(out, "duration", s.duration);
+  append_json(out, "steps", static_cast<double>(s.steps));
+  append_json(out, "mean_error_m", s.mean_error_m);
+  append_json(out, "max_error_m", s.max_error_m);
+  append_json(out, "mean_kinetic_energy", s.mean_kinetic_energy);
+  append_json(out, "min_limit_margin_rad", s.min_limit_margin_rad);
+  append_json(out, "position_limit_violations", static_cast<double>(s.position_limit_violations));
+  append_json(out, "velocity_limit_violations", static_cast<double>(s.velocity_limit_violations));
+  append_json(out, "solve_time_ns_mean", s.solve_time_ns_mean);
+  append_json(out, "solve_time_ns_p99", s.solve_time_ns_p99);
+  append_json(out, "status", s.status);
+  out += "  \"status_counts\": {";
+  for (int i = 0; i < kStatusCount; ++i) {
+    out += i ? ", \"" : "\"";
+    out += to_string(static_cast<Status>(i));
+    out += "\": " + std::to_string(s.status_counts[static_cast<std::size_t>(i)]);
+  }
+  out += "},\n";
+  append_json(out, "completed_s", s.completed_s, true);
+  return out + "}\n";
+}
+
+void write_run(const fs::path& dir, const RunResult& run) {
+  const fs::path sub = dir / run.summary.solver;
+  std::error_code ec;
+  fs::create_directories(sub, ec);
+  if (ec) io_error(sub, "cannot create output folder: " + ec.message());
+  write_trace_csv(sub / "trace.csv", run.trace);
+  write_file_atomic(sub / "summary.json", summary_json(run.summary));
+}
+
+}  // namespace ikb

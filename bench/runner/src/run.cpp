@@ -1,0 +1,145 @@
+#include "ikb/runner/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "ikb/sim/robot_data.hpp"
+#include "ikb/solvers/bounds.hpp"
+#include "ikb/solvers/registry.hpp"
+
+namespace ikb {
+namespace {
+
+// |θ̇ᵢ| above this, or a non-finite value, ends the run as diverged (rad/s).
+constexpr double kDivergedVelocity = 1e6;
+
+Summary summarise(const Scenario& sc, const std::string& solver, const RobotModel& model,
+                  const std::vector<TraceRow>& trace, std::vector<std::int64_t>& times) {
+  Summary s;
+  s.solver = solver;
+  s.scenario = sc.name;
+  s.k = sc.trajectory.k;
+  s.dt = sc.dt;
+  s.duration = sc.duration;
+  s.steps = static_cast<long long>(trace.size());
+  const JointLimits& lim = model.limits();
+  double err_sum = 0, ke_sum = 0;
+  long long n_main = 0;
+  s.min_limit_margin_rad = INFINITY;
+  for (const auto& r : trace) {
+    const JointVec margin = (r.q - lim.lower).cwiseMin(lim.upper - r.q);
+    s.min_limit_margin_rad = std::min(s.min_limit_margin_rad, margin.minCoeff());
+    s.position_limit_violations += (margin.array() < 0).any();
+    s.velocity_limit_violations += (r.dq.cwiseAbs().array() > lim.velocity.array()).any();
+    if (r.t >= 0) {  // eq. 31 over [0, T], rectangle rule on the control grid
+      err_sum += r.err;
+      ke_sum += r.ke;
+      s.max_error_m = std::max(s.max_error_m, r.err);
+      ++n_main;
+    }
+  }
+  if (n_main > 0) {
+    s.mean_error_m = err_sum / static_cast<double>(n_main);
+    s.mean_kinetic_energy = ke_sum / static_cast<double>(n_main);
+  }
+  if (!times.empty()) {
+    double sum = 0;
+    for (auto t : times) sum += static_cast<double>(t);
+    s.solve_time_ns_mean = sum / static_cast<double>(times.size());
+    const auto p99 = times.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(times.size() - 1));
+    std::nth_element(times.begin(), p99, times.end());
+    s.solve_time_ns_p99 = static_cast<double>(*p99);
+  }
+  s.completed_s = trace.empty() ? 0.0 : trace.back().t + sc.dt;
+  return s;
+}
+
+}  // namespace
+
+RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::string& solver_name) {
+  auto solver = make_solver(solver_name, sc.solver_options);
+  const int site = model.site_id(sc.site);
+  RobotData data(model);
+
+  const long long n_approach = std::llround(sc.approach_duration / sc.dt);
+  const long long n_main = std::llround(sc.duration / sc.dt);
+  const long long n_total = n_approach + n_main;
+
+  RunResult result;
+  result.trace.resize(static_cast<std::size_t>(n_total));
+  std::vector<std::int64_t> times(static_cast<std::size_t>(n_total));
+
+  Problem p;
+  p.H = sc.H_diagonal.asDiagonal();
+  p.dt = sc.dt;
+  p.J.resize(3, kDof);
+  p.rdot.resize(3);
+  PositionJacobian J;
+  JointVec theta = sc.initial_posture, qdot;
+
+  data.set_positions(theta);
+  const Eigen::Vector3d r_start = data.site_position(site);
+  const Eigen::Vector3d r_goal = sc.trajectory.position(0.0);
+  const double t0 = -static_cast<double>(n_approach) * sc.dt;
+  const Eigen::Vector3d v_approach =
+      n_approach > 0 ? Eigen::Vector3d((r_goal - r_start) / -t0) : Eigen::Vector3d::Zero();
+
+  std::array<long long, kStatusCount> counts{};
+  Status worst = Status::ok;
+  long long rows = 0;
+  for (long long i = 0; i < n_total; ++i) {
+    const double t = static_cast<double>(i - n_approach) * sc.dt;
+    data.set_positions(theta);
+    const Eigen::Vector3d r = data.site_position(site);
+    // desired point: constant-velocity approach before t = 0, then eq. 29
+    Eigen::Vector3d rd, vd;
+    if (t < 0) {
+      rd = r_start + (t - t0) * v_approach;
+      vd = v_approach;
+    } else {
+      rd = sc.trajectory.position(t);
+      vd = sc.trajectory.velocity(t);
+    }
+    data.site_jacobian(site, J);
+    p.J = J;
+    p.rdot = vd + sc.tracking_gain * (rd - r);  // eq. 30
+    velocity_bounds(theta, model.limits(), sc.mu_p, p.lower, p.upper);  // eq. 10
+
+    const auto start = std::chrono::steady_clock::now();
+    StepResult step = solver->solve(p, qdot);
+    const auto stop = std::chrono::steady_clock::now();
+
+    if (step.status == Status::diverged || !qdot.allFinite() ||
+        qdot.cwiseAbs().maxCoeff() > kDivergedVelocity) {
+      worst = Status::diverged;
+      ++counts[static_cast<int>(Status::diverged)];
+      break;  // nothing non-finite reaches the trace
+    }
+    ++counts[static_cast<int>(step.status)];
+    worst = std::max(worst, step.status);
+    times[static_cast<std::size_t>(rows)] =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+
+    TraceRow& row = result.trace[static_cast<std::size_t>(rows++)];
+    row.t = t;
+    row.q = theta;
+    row.dq = qdot;
+    row.x = r;
+    row.xd = rd;
+    row.err = (r - rd).norm();
+    row.ke = 0.5 * qdot.dot(p.H * qdot);
+
+    theta += sc.dt * qdot;  // eq. 32
+    if (solver->clamps_at_limits())
+      theta = theta.cwiseMax(model.limits().lower).cwiseMin(model.limits().upper);
+  }
+  result.trace.resize(static_cast<std::size_t>(rows));
+  times.resize(static_cast<std::size_t>(rows));
+  result.summary = summarise(sc, solver_name, model, result.trace, times);
+  result.summary.status = std::string(to_string(worst));
+  result.summary.status_counts = counts;
+  return result;
+}
+
+}  // namespace ikb

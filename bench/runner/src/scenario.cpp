@@ -1,0 +1,134 @@
+#include "ikb/runner/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+#include "ikb/error.hpp"
+#include "ikb/solvers/registry.hpp"
+#include "yaml_fields.hpp"
+
+namespace ikb {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool positive(double v) { return v > 0; }
+bool non_negative(double v) { return v >= 0; }
+bool any(double) { return true; }
+
+void fail(const Scenario& s, const std::string& field, const std::string& what) {
+  throw InputError(s.file + ": " + field + ": " + what);
+}
+
+void read_solver_options(YamlFields& f, SolverOptions& o) {
+  if (f.has("qp-pdnn")) {
+    YamlFields p(f.child("qp-pdnn"), f.file(), f.prefix() + "qp-pdnn.");
+    p.number("gamma", o.pdnn.gamma, positive, "a finite number > 0");
+    long long it = o.pdnn.iterations;
+    p.integer("iterations", it, 1, 100000);
+    o.pdnn.iterations = static_cast<int>(it);
+    std::string integrator = o.pdnn.integrator == Integrator::euler ? "euler" : "rk4";
+    p.string("integrator", integrator, {"euler", "rk4"});
+    o.pdnn.integrator = integrator == "euler" ? Integrator::euler : Integrator::rk4;
+    p.number("dual_bound", o.pdnn.dual_bound, positive, "a finite number > 0");
+    p.finish();
+  }
+  if (f.has("dls")) {
+    YamlFields p(f.child("dls"), f.file(), f.prefix() + "dls.");
+    p.number("lambda", o.dls.lambda, positive, "a finite number > 0");
+    p.number("threshold", o.dls.threshold, non_negative, "a finite number >= 0");
+    p.finish();
+  }
+  f.finish();
+}
+
+}  // namespace
+
+void Scenario::validate() const {
+  auto positive_finite = [&](double v, const char* field) {
+    if (!std::isfinite(v) || v <= 0) fail(*this, field, "must be a finite number > 0, got " + std::to_string(v));
+  };
+  positive_finite(dt, "dt");
+  positive_finite(duration, "duration");
+  if (!std::isfinite(approach_duration) || approach_duration < 0)
+    fail(*this, "approach.duration", "must be a finite number >= 0");
+  if (duration / dt > 1e8) fail(*this, "duration", "more than 1e8 control steps (duration / dt)");
+  positive_finite(trajectory.A, "trajectory.A");
+  positive_finite(trajectory.k, "trajectory.k");
+  if (!std::isfinite(trajectory.C)) fail(*this, "trajectory.C", "must be a finite number");
+  if (!std::isfinite(trajectory.D)) fail(*this, "trajectory.D", "must be a finite number");
+  if (!std::isfinite(tracking_gain) || tracking_gain < 0)
+    fail(*this, "tracking_gain", "must be a finite number >= 0");
+  positive_finite(mu_p, "mu_p");
+  if (!initial_posture.allFinite()) fail(*this, "initial_posture", "must be 7 finite angles in rad");
+  if (!H_diagonal.allFinite() || (H_diagonal.array() <= 0).any())
+    fail(*this, "H", "must be 7 finite numbers > 0 (the diagonal of H)");
+  if (solvers.empty()) fail(*this, "solvers", "must name at least one of " + solver_names());
+  for (const auto& s : solvers)
+    if (!is_solver(s)) fail(*this, "solvers", "unknown solver '" + s + "'; valid: " + solver_names());
+  solver_options.validate(file + ": solver_params.");
+}
+
+Scenario load_scenario(const std::string& path) {
+  Scenario s;
+  s.file = path;
+  s.name = fs::path(path).stem().string();
+  if (!fs::is_regular_file(path)) throw InputError(path + ": scenario file not found or not a file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(path + ": empty scenario file");
+
+  YamlFields f(root, path, "");
+  std::string model;
+  f.string("name", s.name);
+  f.string("model", model);
+  if (model.empty()) f.fail(root, "model", "required: path of the MJCF scene, relative to this file");
+  f.string("site", s.site);
+  f.number("dt", s.dt, positive, "a finite number > 0 (s)");
+  f.number("duration", s.duration, positive, "a finite number > 0 (s)");
+  long long seed = static_cast<long long>(s.seed);
+  f.integer("seed", seed, 0, (1LL << 62));
+  s.seed = static_cast<std::uint64_t>(seed);
+  f.vector("initial_posture", s.initial_posture, any, "finite angles in rad");
+  if (f.has("approach")) {
+    YamlFields a(f.child("approach"), path, "approach.");
+    a.number("duration", s.approach_duration, non_negative, "a finite number >= 0 (s)");
+    a.finish();
+  }
+  if (f.has("trajectory")) {
+    YamlFields t(f.child("trajectory"), path, "trajectory.");
+    std::string type = "figure_eight";
+    t.string("type", type, {"figure_eight"});
+    t.number("A", s.trajectory.A, positive, "a finite number > 0 (m)");
+    t.number("C", s.trajectory.C, any, "a finite number (m)");
+    t.number("D", s.trajectory.D, any, "a finite number (m)");
+    t.number("k", s.trajectory.k, positive, "a finite number > 0 (1/s)");
+    t.finish();
+  }
+  f.number("tracking_gain", s.tracking_gain, non_negative, "a finite number >= 0 (1/s)");
+  f.number("mu_p", s.mu_p, positive, "a finite number > 0 (1/s)");
+  f.vector("H", s.H_diagonal, positive, "finite numbers > 0, the diagonal of H");
+  f.string_list("solvers", s.solvers);
+  for (const auto& name : s.solvers)
+    if (!is_solver(name))
+      f.fail(f.child("solvers"), "solvers", "unknown solver '" + name + "'; valid: " + solver_names());
+  if (f.has("solver_params")) {
+    YamlFields p(f.child("solver_params"), path, "solver_params.");
+    read_solver_options(p, s.solver_options);
+  }
+  f.finish();
+
+  const fs::path model_path = fs::path(path).parent_path() / model;
+  s.model = model_path.lexically_normal().string();
+  if (!fs::is_regular_file(s.model))
+    f.fail(f.child("model"), "model", "file '" + s.model + "' not found (paths are relative to the scenario file)");
+  s.validate();
+  return s;
+}
+
+}  // namespace ikb

@@ -1,0 +1,45 @@
+#pragma once
+// Per-run kinematic state (MuJoCo's mjData) with preallocated Eigen outputs. One per thread.
+// Nothing here allocates after construction.
+#include <Eigen/Core>
+#include <memory>
+
+#include "ikb/sim/robot_model.hpp"
+#include "ikb/solvers/types.hpp"
+
+struct mjData_;
+
+namespace ikb {
+
+using PositionJacobian = Eigen::Matrix<double, 3, kDof, Eigen::RowMajor>;
+
+class RobotData {
+ public:
+  explicit RobotData(const RobotModel& model);
+
+  // θ, then forward kinematics (mj_kinematics + mj_comPos): every output below refers to it.
+  void set_positions(const JointVec& theta);
+  const JointVec& positions() const { return theta_; }
+
+  // World position of a site, metres.
+  Eigen::Vector3d site_position(int site) const;
+  // World rotation of a site (columns: the site's axes in the world frame).
+  Eigen::Matrix3d site_rotation(int site) const;
+  // 3 × 7 position Jacobian of a site, ∂x/∂θ (eq. 1), by mj_jacSite.
+  void site_jacobian(int site, PositionJacobian& J);
+  // 7 × 7 joint-space inertia matrix M(θ), by mj_crb + mj_fullM.
+  void inertia(JointMat& M);
+
+  mjData_* mj() { return data_.get(); }
+
+ private:
+  struct Deleter {
+    void operator()(mjData_* d) const;
+  };
+  const RobotModel& model_;
+  std::unique_ptr<mjData_, Deleter> data_;
+  JointVec theta_ = JointVec::Zero();
+  Eigen::Matrix<double, kDof, kDof, Eigen::RowMajor> scratch_;
+};
+
+}  // namespace ikb

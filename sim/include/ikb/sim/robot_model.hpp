@@ -1,0 +1,40 @@
+#pragma once
+// The immutable robot model: a MuJoCo mjModel loaded from MJCF plus the limits the solvers use.
+// Shared read-only between runs and threads; each run makes its own RobotData.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ikb/solvers/bounds.hpp"
+
+struct mjModel_;
+
+namespace ikb {
+
+class RobotModel {
+ public:
+  // Loads an MJCF file. Throws InputError with MuJoCo's message and the file if it cannot be
+  // loaded, or if the model is not a chain of kDof hinge joints with limits and a custom
+  // numeric `velocity_limit` of size kDof.
+  explicit RobotModel(const std::string& mjcf_path);
+
+  const mjModel_* mj() const { return model_.get(); }
+  const std::string& path() const { return path_; }
+  const JointLimits& limits() const { return limits_; }
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+
+  // Id of a site; throws InputError listing the sites that exist.
+  int site_id(const std::string& name) const;
+  std::vector<std::string> site_names() const;
+
+ private:
+  struct Deleter {
+    void operator()(mjModel_* m) const;
+  };
+  std::unique_ptr<mjModel_, Deleter> model_;
+  std::string path_;
+  JointLimits limits_;
+  std::vector<std::string> joint_names_;
+};
+
+}  // namespace ikb

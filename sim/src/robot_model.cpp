@@ -1,0 +1,68 @@
+#include "ikb/sim/robot_model.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+
+#include "ikb/error.hpp"
+
+namespace ikb {
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "(none)" : out;
+}
+
+}  // namespace
+
+void RobotModel::Deleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+
+RobotModel::RobotModel(const std::string& mjcf_path) : path_(mjcf_path) {
+  std::array<char, 1024> err{};
+  model_.reset(mj_loadXML(mjcf_path.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
+  if (!model_) throw InputError(mjcf_path + ": cannot load MJCF model: " + err.data());
+  const mjModel* m = model_.get();
+
+  if (m->njnt != kDof || m->nq != kDof || m->nv != kDof)
+    throw InputError(mjcf_path + ": joints: the model must have exactly " + std::to_string(kDof) +
+                     " hinge joints, found " + std::to_string(m->njnt));
+  for (int j = 0; j < kDof; ++j) {
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    joint_names_.emplace_back(name ? name : "joint" + std::to_string(j));
+    if (m->jnt_type[j] != mjJNT_HINGE || !m->jnt_limited[j])
+      throw InputError(mjcf_path + ": joint " + joint_names_.back() +
+                       ": must be a hinge with limited=\"true\" and a range");
+    limits_.lower(j) = m->jnt_range[2 * j];
+    limits_.upper(j) = m->jnt_range[2 * j + 1];
+  }
+
+  const int vel = mj_name2id(m, mjOBJ_NUMERIC, "velocity_limit");
+  if (vel < 0 || m->numeric_size[vel] != kDof)
+    throw InputError(mjcf_path + ": custom/numeric velocity_limit: required, " +
+                     std::to_string(kDof) + " joint velocity limits in rad/s");
+  for (int j = 0; j < kDof; ++j) {
+    limits_.velocity(j) = m->numeric_data[m->numeric_adr[vel] + j];
+    if (!(limits_.velocity(j) > 0.0))
+      throw InputError(mjcf_path + ": custom/numeric velocity_limit: every entry must be > 0");
+  }
+}
+
+std::vector<std::string> RobotModel::site_names() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < model_->nsite; ++i) {
+    const char* n = mj_id2name(model_.get(), mjOBJ_SITE, i);
+    if (n) names.emplace_back(n);
+  }
+  return names;
+}
+
+int RobotModel::site_id(const std::string& name) const {
+  const int id = mj_name2id(model_.get(), mjOBJ_SITE, name.c_str());
+  if (id < 0)
+    throw InputError(path_ + ": site '" + name + "' does not exist; sites: " + join(site_names()));
+  return id;
+}
+
+}  // namespace ikb

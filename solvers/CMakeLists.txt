@@ -1,0 +1,10 @@
+# ikb::solvers — the IK solvers: linear algebra only (Eigen), no MuJoCo.
+add_library(ikb_solvers
+  src/bounds.cpp
+  src/dls.cpp
+  src/params.cpp
+  src/qp_pdnn.cpp
+  src/registry.cpp)
+add_library(ikb::solvers ALIAS ikb_solvers)
+target_include_directories(ikb_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ikb_solvers PUBLIC Eigen3::Eigen PRIVATE ikb::options)

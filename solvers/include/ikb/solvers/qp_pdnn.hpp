@@ -1,0 +1,32 @@
+#pragma once
+// qp-pdnn: Zhang's primal-dual neural network for the QP of eqs. 5, 6, 9 (paper eqs. 11-19).
+// The network state u = (θ̇, λ) ∈ R^{n+m} (eq. 11) is kept from one control step to the next;
+// each control step integrates u̇ = γ(I + Mᵀ)(P_Ω(u − (Mu + q)) − u) (eq. 17) over
+// `iterations` steps of length Δt, by forward Euler (eq. 19, the paper) or RK4.
+// Output: the first n components of P_Ω(u), i.e. of u itself whenever u is inside Ω; the
+// projection only removes the Euler overshoot so that θ̇ never leaves ξ±.
+#include "ikb/solvers/params.hpp"
+#include "ikb/solvers/solver.hpp"
+
+namespace ikb {
+
+class QpPdnn final : public Solver {
+ public:
+  explicit QpPdnn(const PdnnParams& params = {});
+  std::string_view name() const override { return "qp-pdnn"; }
+  StepResult solve(const Problem& p, JointVec& qdot) override;
+  void reset() override;
+
+  // The network state u = (x, y) = (θ̇, dual), for tests.
+  const JointVec& primal() const { return x_; }
+  const TaskVec& dual() const { return y_; }
+  // Right-hand side of eq. 17 at u = (x, y).
+  void rhs(const Problem& p, const JointVec& x, const TaskVec& y, JointVec& dx, TaskVec& dy) const;
+
+ private:
+  PdnnParams params_;
+  JointVec x_ = JointVec::Zero();
+  TaskVec y_;
+};
+
+}  // namespace ikb

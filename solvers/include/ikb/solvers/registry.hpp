@@ -1,0 +1,25 @@
+#pragma once
+// Solvers by name: what `ikbench list` prints and what scenarios and --solver select.
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "ikb/solvers/params.hpp"
+#include "ikb/solvers/solver.hpp"
+
+namespace ikb {
+
+struct SolverInfo {
+  std::string_view name;
+  std::string_view description;
+};
+
+std::span<const SolverInfo> solver_catalog();
+bool is_solver(std::string_view name);
+// "qp-pdnn, dls": for messages that list the valid choices.
+std::string solver_names();
+// Throws InputError naming the unknown solver and the valid ones.
+std::unique_ptr<Solver> make_solver(std::string_view name, const SolverOptions& options);
+
+}  // namespace ikb

@@ -1,0 +1,51 @@
+#include <gtest/gtest.h>
+
+#include "ikb/solvers/bounds.hpp"
+
+namespace ikb {
+namespace {
+
+JointLimits limits() {
+  JointLimits l;
+  l.lower.setConstant(-2.0);
+  l.upper.setConstant(2.0);
+  l.velocity.setConstant(1.5);
+  return l;
+}
+
+TEST(VelocityBounds, Eq10AwayFromLimitsIsTheVelocityLimit) {
+  JointVec lo, hi;
+  velocity_bounds(JointVec::Zero(), limits(), 25.0, lo, hi);
+  EXPECT_TRUE(lo.isApproxToConstant(-1.5));
+  EXPECT_TRUE(hi.isApproxToConstant(1.5));
+}
+
+TEST(VelocityBounds, Eq10NearALimitIsMuPTimesTheDistance) {
+  JointVec theta = JointVec::Zero();
+  theta(2) = 1.99;   // 0.01 rad below θ⁺
+  theta(4) = -1.98;  // 0.02 rad above θ⁻
+  JointVec lo, hi;
+  velocity_bounds(theta, limits(), 25.0, lo, hi);
+  EXPECT_NEAR(hi(2), 25.0 * 0.01, 1e-12);
+  EXPECT_NEAR(lo(2), -1.5, 1e-12);
+  EXPECT_NEAR(lo(4), -25.0 * 0.02, 1e-12);
+  EXPECT_NEAR(hi(4), 1.5, 1e-12);
+}
+
+TEST(VelocityBounds, BeyondALimitTheIntervalAsksToComeBackWithinTheVelocityLimit) {
+  JointVec theta = JointVec::Zero();
+  theta(0) = 2.01;  // beyond θ⁺ by 0.01: ξ⁺ = −0.25
+  theta(1) = 3.0;   // far beyond: the restoring speed is capped at θ̇⁺
+  theta(3) = -2.5;
+  JointVec lo, hi;
+  velocity_bounds(theta, limits(), 25.0, lo, hi);
+  EXPECT_NEAR(hi(0), -0.25, 1e-12);
+  EXPECT_NEAR(lo(0), -1.5, 1e-12);
+  EXPECT_NEAR(hi(1), -1.5, 1e-12);
+  EXPECT_NEAR(lo(1), -1.5, 1e-12);
+  EXPECT_NEAR(lo(3), 1.5, 1e-12);
+  EXPECT_TRUE((lo.array() <= hi.array()).all());
+}
+
+}  // namespace
+}  // namespace ikb

@@ -1,0 +1,131 @@
+// The ikbench binary: exit codes, one-line messages, and no partial output on bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result ikbench(const std::string& args) {
+  const std::string cmd = std::string(IKB_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ikb_cli_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string scenario_text(const std::string& extra = "") {
+  std::ifstream in(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  const std::string rel = "../models/kuka_lwr/scene.xml";
+  s.replace(s.find(rel), rel.size(), IKB_MODELS_DIR "/kuka_lwr/scene.xml");
+  s.replace(s.find("duration: 60"), 12, "duration: 0.5");
+  return s + extra;
+}
+
+TEST(Cli, HelpExplainsEveryOption) {
+  const Result top = ikbench("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.output.find("run"), std::string::npos);
+  EXPECT_NE(top.output.find("list"), std::string::npos);
+  const Result run = ikbench("run --help");
+  EXPECT_EQ(run.code, 0);
+  for (const char* opt : {"--solver", "--out", "scenario"}) EXPECT_NE(run.output.find(opt), std::string::npos) << opt;
+}
+
+TEST(Cli, ListNamesEverySolver) {
+  const Result r = ikbench("list");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("qp-pdnn"), std::string::npos);
+  EXPECT_NE(r.output.find("dls"), std::string::npos);
+}
+
+TEST(Cli, RunWritesTheDesignFormatsAndNoTemporaryFiles) {
+  const fs::path dir = temp_dir("ok");
+  std::ofstream(dir / "s.yaml") << scenario_text();
+  const Result r = ikbench("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("qp-pdnn"), std::string::npos) << r.output;
+  for (const char* solver : {"qp-pdnn", "dls"}) {
+    std::ifstream trace(dir / "out" / solver / "trace.csv");
+    std::string header;
+    std::getline(trace, header);
+    EXPECT_EQ(header, "t,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7,x,y,z,xd,yd,zd,err,ke");
+    long rows = 0;
+    for (std::string line; std::getline(trace, line);) ++rows;
+    EXPECT_EQ(rows, 2500);  // 2 s approach + 0.5 s at 1 ms
+    EXPECT_TRUE(fs::exists(dir / "out" / solver / "summary.json"));
+  }
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out"))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+}
+
+TEST(Cli, BadScenarioExitsNonZeroWithOneLineAndNoOutput) {
+  const fs::path dir = temp_dir("bad");
+  std::ofstream(dir / "s.yaml") << scenario_text("dt_typo: 1\n");
+  const Result r = ikbench("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find((dir / "s.yaml").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dt_typo"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, UnknownSolverOnTheCommandLineListsTheValidOnes) {
+  const fs::path dir = temp_dir("solver");
+  std::ofstream(dir / "s.yaml") << scenario_text();
+  const Result r = ikbench("run " + (dir / "s.yaml").string() + " --solver nope --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--solver: unknown solver 'nope'; valid: qp-pdnn, dls"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, UnknownSiteListsTheSites) {
+  const fs::path dir = temp_dir("site");
+  std::string text = scenario_text();
+  text.replace(text.find("site: ee"), 8, "site: tool0");
+  std::ofstream(dir / "s.yaml") << text;
+  const Result r = ikbench("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("site 'tool0' does not exist; sites: ee"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, MissingScenarioFile) {
+  const Result r = ikbench("run /no/such.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/no/such.yaml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnwritableOutputFolderIsAClearError) {
+  const fs::path dir = temp_dir("unwritable");
+  std::ofstream(dir / "s.yaml") << scenario_text();
+  std::ofstream(dir / "file") << "not a folder";
+  const Result r = ikbench("run " + (dir / "s.yaml").string() + " --out " + (dir / "file" / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cannot create output folder"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,124 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "ikb/solvers/qp_pdnn.hpp"
+#include "test_problems.hpp"
+
+namespace ikb {
+namespace {
+
+// KKT conditions of min ½θ̇ᵀHθ̇ s.t. Jθ̇ = ṙ, ξ⁻ ≤ θ̇ ≤ ξ⁺ with multiplier λ of the equality
+// (Lagrangian ½θ̇ᵀHθ̇ − λᵀ(Jθ̇ − ṙ)): g = Hθ̇ − Jᵀλ is 0 on free joints, ≥ 0 at ξ⁻, ≤ 0 at ξ⁺.
+double kkt_residual(const Problem& p, const JointVec& x, const TaskVec& lambda) {
+  double r = (p.J * x - p.rdot).cwiseAbs().maxCoeff();
+  r = std::max(r, (p.lower - x).cwiseMax(0.0).maxCoeff());
+  r = std::max(r, (x - p.upper).cwiseMax(0.0).maxCoeff());
+  const JointVec g = p.H * x - p.J.transpose() * lambda;
+  const double tol = 1e-9;
+  for (int i = 0; i < kDof; ++i) {
+    if (x(i) <= p.lower(i) + tol) r = std::max(r, -g(i));
+    else if (x(i) >= p.upper(i) - tol) r = std::max(r, g(i));
+    else r = std::max(r, std::abs(g(i)));
+  }
+  return r;
+}
+
+TEST(QpPdnn, OneEulerStepIsEquation17WithTheExplicitMatrices) {
+  std::mt19937_64 rng(7);
+  Problem p = test::random_problem(rng);
+  PdnnParams params;  // γ = 50, one Euler step
+  QpPdnn net(params);
+  JointVec qdot;
+  net.solve(p, qdot);  // from u = 0
+  // second step from the state u(Δt), checked against eqs. 13-19 written with dense matrices
+  const JointVec x0 = net.primal();
+  const TaskVec y0 = net.dual();
+  net.solve(p, qdot);
+
+  const int n = kDof, m = 3;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);  // eq. 13
+  M.topLeftCorner(n, n) = p.H;
+  M.topRightCorner(n, m) = -p.J.transpose();
+  M.bottomLeftCorner(m, n) = p.J;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n + m);  // eq. 14
+  q.tail(m) = -p.rdot;
+  Eigen::VectorXd u(n + m), lo(n + m), hi(n + m);  // eqs. 11-12
+  u << x0, y0;
+  lo << p.lower, Eigen::VectorXd::Constant(m, -1e10);
+  hi << p.upper, Eigen::VectorXd::Constant(m, 1e10);
+  const Eigen::VectorXd proj = (u - (M * u + q)).cwiseMax(lo).cwiseMin(hi);  // eqs. 15-16
+  const Eigen::VectorXd udot =
+      50.0 * (Eigen::MatrixXd::Identity(n + m, n + m) + M.transpose()) * (proj - u);  // eq. 17
+  const Eigen::VectorXd expected = u + p.dt * udot;  // eq. 19
+  EXPECT_LT((net.primal() - expected.head(n)).norm(), 1e-14);
+  EXPECT_LT((net.dual() - expected.tail(m)).norm(), 1e-14);
+}
+
+TEST(QpPdnn, FixedPointSatisfiesTheKktConditionsOnRandomProblems) {
+  std::mt19937_64 rng(42);
+  int with_active = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Problem p = test::random_problem(rng, trial % 2 ? 3 : 6);
+    PdnnParams params;
+    params.iterations = 2000;
+    QpPdnn net(params);
+    JointVec qdot, dx;
+    TaskVec dy;
+    for (int round = 0; round < 5000; ++round) {  // integrate until u̇ ≈ 0 (ill-conditioned ones take ~1e6 steps)
+      net.solve(p, qdot);
+      net.rhs(p, net.primal(), net.dual(), dx, dy);
+      if (std::max(dx.cwiseAbs().maxCoeff(), dy.cwiseAbs().maxCoeff()) < 1e-10) break;
+    }
+    ASSERT_LT(kkt_residual(p, net.primal(), net.dual()), 1e-8) << "trial " << trial;
+    EXPECT_LT((qdot - net.primal()).cwiseAbs().maxCoeff(), 1e-9);  // at the fixed point u ∈ Ω
+    const bool active = ((qdot - p.lower).array() < 1e-9).any() || ((p.upper - qdot).array() < 1e-9).any();
+    with_active += active;
+  }
+  EXPECT_GT(with_active, 40);  // the suite exercises the bounds, not only free problems
+}
+
+TEST(QpPdnn, OutputNeverLeavesTheBoundsAndResetForgetsTheState) {
+  std::mt19937_64 rng(3);
+  QpPdnn net;
+  JointVec qdot;
+  for (int i = 0; i < 500; ++i) {
+    Problem p = test::random_problem(rng);
+    p.rdot *= 50.0;  // far outside what the bounds allow
+    net.solve(p, qdot);
+    ASSERT_TRUE((qdot.array() >= p.lower.array()).all() && (qdot.array() <= p.upper.array()).all());
+  }
+  net.reset();
+  EXPECT_EQ(net.primal().norm(), 0.0);
+  EXPECT_EQ(net.dual().size(), 0);
+}
+
+TEST(QpPdnn, Rk4ReachesTheSameFixedPoint) {
+  std::mt19937_64 rng(11);
+  Problem p = test::random_problem(rng);
+  PdnnParams e, r;
+  e.iterations = r.iterations = 20000;
+  r.integrator = Integrator::rk4;
+  QpPdnn euler(e), rk4(r);
+  JointVec a, b;
+  euler.solve(p, a);
+  rk4.solve(p, b);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(QpPdnn, ReportsDivergenceInsteadOfReturningNaN) {
+  std::mt19937_64 rng(5);
+  Problem p = test::random_problem(rng);
+  PdnnParams params;
+  params.gamma = 1e7;  // γΔt far beyond Euler's stability limit
+  params.iterations = 200;
+  QpPdnn net(params);
+  JointVec qdot = JointVec::Zero();
+  StepResult res = net.solve(p, qdot);
+  EXPECT_EQ(res.status, Status::diverged);
+  EXPECT_TRUE(qdot.allFinite());
+}
+
+}  // namespace
+}  // namespace ikb

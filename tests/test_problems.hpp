@@ -1,0 +1,34 @@
+#pragma once
+// Seeded random QP problems for the solver tests: a random well-conditioned J, a diagonal
+// H > 0, bounds around zero and a task velocity ṙ = Jθ̇* reachable inside the bounds.
+#include <random>
+
+#include "ikb/solvers/problem.hpp"
+
+namespace ikb::test {
+
+inline Problem random_problem(std::mt19937_64& rng, int m = 3, double active_share = 0.5) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.1, 1.0), share(0.0, 1.0);
+  Problem p;
+  p.J.resize(m, kDof);
+  for (int r = 0; r < m; ++r)
+    for (int c = 0; c < kDof; ++c) p.J(r, c) = u(rng);
+  JointVec h;
+  for (int i = 0; i < kDof; ++i) h(i) = pos(rng);
+  p.H = h.asDiagonal();
+  for (int i = 0; i < kDof; ++i) {
+    p.lower(i) = -pos(rng);
+    p.upper(i) = pos(rng);
+  }
+  // θ* inside the bounds, ṙ = Jθ*; a share of problems get a ṙ pushed towards the bounds so
+  // that the minimum-norm solution hits some of them.
+  JointVec star;
+  for (int i = 0; i < kDof; ++i) star(i) = p.lower(i) + (p.upper(i) - p.lower(i)) * share(rng);
+  if (share(rng) < active_share)
+    for (int i = 0; i < kDof; ++i) star(i) = share(rng) < 0.5 ? p.lower(i) : p.upper(i);
+  p.rdot = p.J * star;
+  p.dt = 1e-3;
+  return p;
+}
+
+}  // namespace ikb::test
