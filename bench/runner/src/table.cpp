@@ -12,7 +12,7 @@ std::string comparison_table(const std::vector<Summary>& rows) {
   out += "solver       Δr[mm]  peak[mm] mean KE[J] margin[deg]  pos viol  vel viol  solve[ns]"
          "    p99[ns]  status\n";
   for (const auto& s : rows) {
-    std::snprintf(line, sizeof line, "%-10s %9.3f %9.3f %10.5f %11.2f %9lld %9lld %10.0f %10.0f  %s\n",
+    std::snprintf(line, sizeof line, "%-10s %8.3f %9.3f %10.5f %11.2f %9lld %9lld %10.0f %10.0f  %s\n",
                   s.solver.c_str(), 1e3 * s.mean_error_m, 1e3 * s.max_error_m,
                   s.mean_kinetic_energy, s.min_limit_margin_rad * 180.0 / std::numbers::pi,
                   s.position_limit_violations, s.velocity_limit_violations, s.solve_time_ns_mean,
