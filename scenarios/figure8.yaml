@@ -7,6 +7,7 @@
 #   dls: lambda = threshold = 0.02 (a common DLS setting; the paper's are not given).
 name: figure8
 model: ../models/kuka_lwr/scene.xml
+urdf: ../models/kuka_lwr/kuka_lwr.urdf   # for the KDL peers
 site: ee
 dt: 0.001          # s
 duration: 60       # s, T of eq. 31

@@ -39,8 +39,9 @@ std::string scenario_text(const std::string& extra = "") {
   std::stringstream ss;
   ss << in.rdbuf();
   std::string s = ss.str();
-  const std::string rel = "../models/kuka_lwr/scene.xml";
-  s.replace(s.find(rel), rel.size(), IKB_MODELS_DIR "/kuka_lwr/scene.xml");
+  const std::string rel = "../models/";
+  for (auto pos = s.find(rel); pos != std::string::npos; pos = s.find(rel))
+    s.replace(pos, rel.size(), IKB_MODELS_DIR "/");
   s.replace(s.find("duration: 60"), 12, "duration: 0.5");
   return s + extra;
 }

@@ -12,7 +12,7 @@
 #include "ikb/runner/scenario.hpp"
 #include "ikb/runner/table.hpp"
 #include "ikb/sim/robot_model.hpp"
-#include "ikb/solvers/registry.hpp"
+#include "ikb/runner/registry.hpp"
 
 namespace {
 

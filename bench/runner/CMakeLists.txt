@@ -1,6 +1,7 @@
 # ikb::runner — scenarios (YAML), trajectories, the control loop, output files, tables.
 add_library(ikb_runner
   src/figure_eight.cpp
+  src/registry.cpp
   src/output.cpp
   src/run.cpp
   src/scenario.cpp

@@ -6,7 +6,7 @@
 
 #include "ikb/sim/robot_data.hpp"
 #include "ikb/solvers/bounds.hpp"
-#include "ikb/solvers/registry.hpp"
+#include "ikb/runner/registry.hpp"
 
 namespace ikb {
 namespace {
@@ -73,6 +73,8 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   Problem p;
   p.H = sc.H_diagonal.asDiagonal();
   p.dt = sc.dt;
+  p.q_lower = model.limits().lower;
+  p.q_upper = model.limits().upper;
   p.J.resize(3, kDof);
   p.rdot.resize(3);
   PositionJacobian J;
@@ -103,6 +105,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     }
     data.site_jacobian(site, J);
     p.J = J;
+    p.theta = theta;
     p.rdot = vd + sc.tracking_gain * (rd - r);  // eq. 30
     velocity_bounds(theta, model.limits(), sc.mu_p, p.lower, p.upper);  // eq. 10
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "ikb/error.hpp"
-#include "ikb/solvers/registry.hpp"
+#include "ikb/runner/registry.hpp"
 #include "yaml_fields.hpp"
 
 namespace ikb {
@@ -22,24 +22,53 @@ void fail(const Scenario& s, const std::string& field, const std::string& what) 
 }
 
 void read_solver_options(YamlFields& f, SolverOptions& o) {
-  if (f.has("qp-pdnn")) {
-    YamlFields p(f.child("qp-pdnn"), f.file(), f.prefix() + "qp-pdnn.");
+  // One section per solver, each optional; keys not read here are rejected by finish().
+  auto section = [&](const char* name, auto&& read) {
+    if (!f.has(name)) return;
+    YamlFields p(f.child(name), f.file(), f.prefix() + name + ".");
+    read(p);
+    p.finish();
+  };
+  auto count = [](YamlFields& p, const char* key, int& out, long long lo, long long hi) {
+    long long v = out;
+    p.integer(key, v, lo, hi);
+    out = static_cast<int>(v);
+  };
+  section("qp-pdnn", [&](YamlFields& p) {
     p.number("gamma", o.pdnn.gamma, positive, "a finite number > 0");
-    long long it = o.pdnn.iterations;
-    p.integer("iterations", it, 1, 100000);
-    o.pdnn.iterations = static_cast<int>(it);
+    count(p, "iterations", o.pdnn.iterations, 1, 100000);
     std::string integrator = o.pdnn.integrator == Integrator::euler ? "euler" : "rk4";
     p.string("integrator", integrator, {"euler", "rk4"});
     o.pdnn.integrator = integrator == "euler" ? Integrator::euler : Integrator::rk4;
     p.number("dual_bound", o.pdnn.dual_bound, positive, "a finite number > 0");
-    p.finish();
-  }
-  if (f.has("dls")) {
-    YamlFields p(f.child("dls"), f.file(), f.prefix() + "dls.");
+  });
+  section("dls", [&](YamlFields& p) {
     p.number("lambda", o.dls.lambda, positive, "a finite number > 0");
     p.number("threshold", o.dls.threshold, non_negative, "a finite number >= 0");
-    p.finish();
-  }
+  });
+  section("pinv", [&](YamlFields& p) {
+    p.number("rank_tol", o.pinv.rank_tol, [](double v) { return v >= 0 && v < 1; },
+             "a finite number in [0, 1)");
+  });
+  section("transpose", [&](YamlFields& p) { p.number("alpha", o.transpose.alpha, positive, "a finite number > 0"); });
+  section("rtk", [&](YamlFields& p) {
+    p.number("cut", o.rtk.cut, non_negative, "a finite number >= 0");
+    p.number("fade", o.rtk.fade, positive, "a finite number > cut");
+  });
+  section("nullspace-ke", [&](YamlFields& p) { p.number("gain", o.nullspace.gain, non_negative, "a finite number >= 0"); });
+  section("qp-exact", [&](YamlFields& p) {
+    count(p, "max_iter", o.qp_exact.max_iter, 1, 10000);
+    p.number("kkt_tol", o.qp_exact.kkt_tol, positive, "a finite number > 0");
+    std::string warm = o.qp_exact.warm_start ? "true" : "false";
+    p.string("warm_start", warm, {"true", "false"});
+    o.qp_exact.warm_start = warm == "true";
+  });
+  section("kdl", [&](YamlFields& p) {
+    p.number("lambda", o.kdl.lambda, positive, "a finite number > 0");
+    p.number("nso_alpha", o.kdl.nso_alpha, non_negative, "a finite number >= 0");
+    p.string("base", o.kdl.base);
+    p.string("tip", o.kdl.tip);
+  });
   f.finish();
 }
 
@@ -89,6 +118,8 @@ Scenario load_scenario(const std::string& path) {
   f.string("model", model);
   if (model.empty()) f.fail(root, "model", "required: path of the MJCF scene, relative to this file");
   f.string("site", s.site);
+  std::string urdf;
+  f.string("urdf", urdf);
   f.number("dt", s.dt, positive, "a finite number > 0 (s)");
   f.number("duration", s.duration, positive, "a finite number > 0 (s)");
   long long seed = static_cast<long long>(s.seed);
@@ -127,6 +158,11 @@ Scenario load_scenario(const std::string& path) {
   s.model = model_path.lexically_normal().string();
   if (!fs::is_regular_file(s.model))
     f.fail(f.child("model"), "model", "file '" + s.model + "' not found (paths are relative to the scenario file)");
+  if (!urdf.empty()) {
+    s.solver_options.kdl.urdf = (fs::path(path).parent_path() / urdf).lexically_normal().string();
+    if (!fs::is_regular_file(s.solver_options.kdl.urdf))
+      f.fail(f.child("urdf"), "urdf", "file '" + s.solver_options.kdl.urdf + "' not found (paths are relative to the scenario file)");
+  }
   s.validate();
   return s;
 }

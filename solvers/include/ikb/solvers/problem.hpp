@@ -13,6 +13,11 @@ struct Problem {
   JointVec upper;     // ξ⁺ (eq. 10)
   JointMat H = JointMat::Identity();  // weight of the kinetic energy (eq. 5)
   double dt = 1e-3;   // control period Δt, s
+  // The state and position limits behind J and ξ±, for solvers that lock joints at their
+  // limits (rtk) or compute their own kinematics (the KDL peers).
+  JointVec theta = JointVec::Zero();
+  JointVec q_lower = JointVec::Constant(-1e10);
+  JointVec q_upper = JointVec::Constant(1e10);
 
   int task_dim() const { return static_cast<int>(J.rows()); }
 };

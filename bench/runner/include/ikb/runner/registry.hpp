@@ -1,5 +1,6 @@
 #pragma once
-// Solvers by name: what `ikbench list` prints and what scenarios and --solver select.
+// Solvers by name: what `ikbench list` prints and what scenarios and --solver select. Lives in
+// the runner because it also builds the KDL peers, which depend on Orocos KDL.
 #include <memory>
 #include <span>
 #include <string>
@@ -13,6 +14,7 @@ namespace ikb {
 struct SolverInfo {
   std::string_view name;
   std::string_view description;
+  bool takes_bounds;  // honours ξ± (eq. 10 / eq. 26); else the runner clamps θ at its limits
 };
 
 std::span<const SolverInfo> solver_catalog();

@@ -1,4 +1,4 @@
-#include "ikb/solvers/registry.hpp"
+#include "ikb/runner/registry.hpp"
 
 #include <array>
 
@@ -10,8 +10,8 @@ namespace ikb {
 namespace {
 
 constexpr std::array kCatalog{
-    SolverInfo{"qp-pdnn", "min-kinetic-energy QP by Zhang's primal-dual neural network (eqs. 11-19)"},
-    SolverInfo{"dls", "damped least squares, clamped at the position limits (eq. 3, Robot ToolKit)"},
+    SolverInfo{"qp-pdnn", "min-kinetic-energy QP by Zhang's primal-dual neural network (eqs. 11-19)", true},
+    SolverInfo{"dls", "damped least squares, clamped at the position limits (eq. 3)", false},
 };
 
 }  // namespace
