@@ -1,0 +1,257 @@
+// qp-exact: KKT conditions of eqs. 5, 6, 9 on random problems, warm start, the infeasible
+// compromise against a brute-force bounded least-squares fit, PDNN convergence to it, and a
+// rank-deficient J.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "ikb/solvers/qp_exact.hpp"
+#include "ikb/solvers/qp_pdnn.hpp"
+#include "test_problems.hpp"
+
+namespace ikb {
+namespace {
+
+bool has_active_bound(const Problem& p, const JointVec& x) {
+  return ((x - p.lower).array() < 1e-9).any() || ((p.upper - x).array() < 1e-9).any();
+}
+
+bool inside(const Problem& p, const JointVec& x) {
+  return (x.array() >= p.lower.array()).all() && (x.array() <= p.upper.array()).all();
+}
+
+// Reference bounded least-squares fit, computed by brute force over all 3^7 faces of the box:
+// on each face (joints at ξ⁻, at ξ⁺ or free) the minimum-energy least-squares solution of
+// J_F θ̇_F = ṙ − J_A ξ_A (H diagonal: θ̇_F = D⁻¹(J_F D⁻¹)⁺b, D = H_FF^½, by SVD); kept if inside
+// the box; the smallest residual wins, ties by the smaller ½θ̇ᵀHθ̇.
+JointVec brute_force_fit(const Problem& p) {
+  const int m = p.task_dim();
+  JointVec best = JointVec::Zero();
+  double best_res = 1e300, best_ke = 1e300;
+  int code[kDof];
+  for (int c = 0; c < 2187; ++c) {
+    int v = c;
+    std::vector<int> free;
+    JointVec x;
+    for (int i = 0; i < kDof; ++i) {
+      code[i] = v % 3;
+      v /= 3;
+      if (code[i] == 0) free.push_back(i);
+      else x(i) = code[i] == 1 ? p.lower(i) : p.upper(i);
+    }
+    Eigen::VectorXd b = p.rdot;
+    for (int i = 0; i < kDof; ++i)
+      if (code[i] != 0) b -= p.J.col(i) * x(i);
+    if (!free.empty()) {
+      Eigen::MatrixXd A(m, free.size());
+      for (size_t a = 0; a < free.size(); ++a)
+        A.col(a) = p.J.col(free[a]) / std::sqrt(p.H(free[a], free[a]));
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      svd.setThreshold(1e-10);
+      const Eigen::VectorXd z = svd.solve(b);
+      for (size_t a = 0; a < free.size(); ++a) x(free[a]) = z(a) / std::sqrt(p.H(free[a], free[a]));
+    }
+    if ((x.array() < p.lower.array() - 1e-12).any() || (x.array() > p.upper.array() + 1e-12).any())
+      continue;
+    const double res = (p.J * x - p.rdot).squaredNorm();
+    const double ke = 0.5 * x.dot(p.H * x);
+    if (res < best_res - 1e-11 || (res <= best_res + 1e-11 && ke < best_ke)) {
+      best = x;
+      best_ke = ke;
+      best_res = std::min(res, best_res);
+    }
+  }
+  return best;
+}
+
+TEST(QpExact, MeetsTheKktConditionsOnRandomFeasibleProblems) {
+  std::mt19937_64 rng(2024);
+  QpExact cold;                      // reset before every problem
+  QpExact warm;                      // warm-started from the previous, unrelated problem
+  int total = 0, with_active = 0;
+  for (int m : {3, 6}) {
+    for (int trial = 0; trial < 600; ++trial) {
+      Problem p = test::random_problem(rng, m, 0.6);
+      if (trial % 3 == 0) {          // a dense SPD H for a third of them
+        Eigen::Matrix<double, kDof, kDof> A;
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int i = 0; i < kDof; ++i)
+          for (int j = 0; j < kDof; ++j) A(i, j) = u(rng);
+        p.H = A * A.transpose() + 0.1 * JointMat::Identity();
+      }
+      JointVec x, xw;
+      cold.reset();
+      const StepResult r = cold.solve(p, x);
+      ASSERT_EQ(r.status, Status::ok) << "m " << m << " trial " << trial;
+      ASSERT_LE(test::kkt_residual(p, x, cold.multiplier()), 1e-10) << "m " << m << " trial " << trial;
+      ASSERT_TRUE(x.allFinite());
+      const StepResult rw = warm.solve(p, xw);
+      ASSERT_EQ(rw.status, Status::ok) << "m " << m << " trial " << trial;
+      ASSERT_LE(test::kkt_residual(p, xw, warm.multiplier()), 1e-10) << "m " << m << " trial " << trial;
+      // strictly convex QP: one solution, whatever the start
+      ASSERT_LT((x - xw).cwiseAbs().maxCoeff(), 1e-8) << "m " << m << " trial " << trial;
+      // the reported active set is where θ̇ sits
+      for (int i = 0; i < kDof; ++i) {
+        if (cold.active_set()[i] == QpExact::kLower) {
+          EXPECT_EQ(x(i), p.lower(i));
+        } else if (cold.active_set()[i] == QpExact::kUpper) {
+          EXPECT_EQ(x(i), p.upper(i));
+        }
+      }
+      ++total;
+      with_active += has_active_bound(p, x);
+    }
+  }
+  EXPECT_EQ(total, 1200);
+  // the suite must exercise the bounds: at least 30 % of the solutions have an active bound
+  EXPECT_GE(with_active, total * 3 / 10) << with_active << " of " << total;
+}
+
+TEST(QpExact, WarmStartGivesTheColdSolutionInFewerIterations) {
+  std::mt19937_64 rng(99);
+  for (int m : {3, 6}) {
+    Problem base = test::random_problem(rng, m, 1.0);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    TaskJacobian dJ(m, kDof);
+    for (int r = 0; r < m; ++r)
+      for (int c = 0; c < kDof; ++c) dJ(r, c) = u(rng);
+    JointVec star = 0.98 * (base.lower + base.upper) / 2 + 0.49 * (base.upper - base.lower);
+    QpExactParams cold_params;
+    cold_params.warm_start = false;
+    QpExact warm, cold(cold_params);
+    long warm_iters = 0, cold_iters = 0;
+    int steps_with_active = 0;
+    const int steps = 300;
+    for (int s = 0; s < steps; ++s) {
+      const double t = 1e-3 * s;  // slowly varying: J, ṙ change by ~1e-3 per step
+      Problem p = base;
+      p.J = base.J + t * dJ;
+      p.rdot = p.J * (star * (1.0 - 0.3 * t));
+      JointVec xw, xc;
+      const StepResult rw = warm.solve(p, xw);
+      const StepResult rc = cold.solve(p, xc);
+      ASSERT_EQ(rw.status, Status::ok) << "step " << s;
+      ASSERT_EQ(rc.status, Status::ok) << "step " << s;
+      ASSERT_LT((xw - xc).cwiseAbs().maxCoeff(), 1e-10) << "step " << s;
+      ASSERT_LE(test::kkt_residual(p, xw, warm.multiplier()), 1e-10);
+      warm_iters += rw.iterations;
+      cold_iters += rc.iterations;
+      steps_with_active += has_active_bound(p, xw);
+    }
+    EXPECT_GT(steps_with_active, steps / 2) << "m " << m;  // the sequence has active bounds
+    EXPECT_LT(warm_iters, cold_iters) << "m " << m;
+    EXPECT_LT(warm_iters, 2 * steps) << "m " << m;  // mostly one subproblem per step
+    warm.reset();
+    for (int i = 0; i < kDof; ++i) EXPECT_EQ(warm.active_set()[i], QpExact::kFree);
+  }
+}
+
+TEST(QpExact, InfeasibleTaskGivesTheBoundedLeastSquaresFit) {
+  std::mt19937_64 rng(17);
+  QpExact solver;
+  int checked = 0;
+  for (int m : {3, 6}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      Problem p = test::random_problem(rng, m, 0.5);
+      p.rdot *= 5.0 + trial;  // far outside J(box)
+      JointVec x;
+      const StepResult r = solver.solve(p, x);
+      ASSERT_EQ(r.status, Status::infeasible) << "m " << m << " trial " << trial;
+      ASSERT_TRUE(x.allFinite());
+      ASSERT_TRUE(inside(p, x));
+      const JointVec ref = brute_force_fit(p);
+      // same residual (the fit is unique in Jθ̇) and the same θ̇ (unique for generic J)
+      EXPECT_NEAR((p.J * x - p.rdot).norm(), (p.J * ref - p.rdot).norm(), 1e-8);
+      EXPECT_LT((x - ref).cwiseAbs().maxCoeff(), 1e-8) << "m " << m << " trial " << trial
+                                                       << "\n x   " << x.transpose()
+                                                       << "\n ref " << ref.transpose();
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 40);
+}
+
+TEST(QpExact, PdnnConvergesToTheExactSolution) {
+  std::mt19937_64 rng(5);
+  Problem p = test::random_problem(rng, 3, 1.0);
+  QpExact exact;
+  JointVec star;
+  ASSERT_EQ(exact.solve(p, star).status, Status::ok);
+  ASSERT_TRUE(has_active_bound(p, star));  // the bounds matter in this problem
+  PdnnParams params;
+  std::vector<double> err;
+  for (int iters : {1, 10, 100, 1000, 10000}) {
+    params.iterations = iters;
+    QpPdnn net(params);
+    net.reset();
+    JointVec x;
+    net.solve(p, x);
+    err.push_back((x - star).cwiseAbs().maxCoeff());
+  }
+  for (size_t k = 1; k + 1 < err.size(); ++k)
+    EXPECT_LT(err[k + 1], err[k]) << "decade " << k;  // each decade of iterations helps
+  EXPECT_LT(err.back(), 1e-6);
+  EXPECT_LT(err.back(), 1e-3 * err.front());
+}
+
+TEST(QpExact, RankDeficientJacobianStaysFinite) {
+  std::mt19937_64 rng(8);
+  QpExact solver;
+  for (int m : {3, 6}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      Problem p = test::random_problem(rng, m, 0.5);
+      p.J.row(1) = p.J.row(0);  // two equal rows
+      JointVec x;
+      // ṙ with different rows 0 and 1: not in the range of J, the fit is the compromise
+      StepResult r = solver.solve(p, x);
+      ASSERT_TRUE(x.allFinite());
+      ASSERT_TRUE(inside(p, x));
+      ASSERT_TRUE(solver.multiplier().allFinite());
+      EXPECT_EQ(r.status, Status::infeasible);
+      // ṙ in the range of J (rows 0 and 1 equal): met exactly
+      JointVec star = 0.5 * (p.lower + p.upper);
+      p.rdot = p.J * star;
+      r = solver.solve(p, x);
+      ASSERT_TRUE(x.allFinite());
+      ASSERT_TRUE(inside(p, x));
+      EXPECT_NE(r.status, Status::infeasible);
+      EXPECT_LT((p.J * x - p.rdot).cwiseAbs().maxCoeff(), 1e-10);
+    }
+  }
+}
+
+TEST(QpExact, IterationCapReturnsAFeasibleIterate) {
+  std::mt19937_64 rng(31);
+  QpExactParams params;
+  params.max_iter = 1;
+  params.warm_start = false;
+  QpExact capped(params);
+  int hit = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Problem p = test::random_problem(rng, 3, 1.0);
+    JointVec x;
+    const StepResult r = capped.solve(p, x);
+    ASSERT_TRUE(x.allFinite());
+    ASSERT_TRUE(inside(p, x));
+    if (r.status == Status::max_iter) ++hit;
+    else EXPECT_LE(test::kkt_residual(p, x, capped.multiplier()), 1e-10);
+  }
+  EXPECT_GT(hit, 10);
+}
+
+TEST(QpExact, NonFiniteInputIsReportedNotPropagated) {
+  std::mt19937_64 rng(1);
+  Problem p = test::random_problem(rng);
+  p.rdot(0) = std::nan("");
+  QpExact solver;
+  JointVec x;
+  EXPECT_EQ(solver.solve(p, x).status, Status::diverged);
+  EXPECT_TRUE(x.allFinite());
+}
+
+}  // namespace
+}  // namespace ikb
