@@ -26,11 +26,21 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+# Orocos KDL, kdl_parser and urdfdom: the KDL peers (solvers/kdl) and the model tests.
+# kdl_parser's CMake config runs `python3 -c "import ament_package"`: use Debian's python3, not
+# a pyenv one that may come first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with ament_package (for kdl_parser)")
+endif()
+find_package(orocos_kdl REQUIRED)
+find_package(kdl_parser REQUIRED)
+find_package(urdfdom REQUIRED)
 
 # Absolute paths the tests and the CLI default to (scenarios name their model relative to themselves).
 set(IKB_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(solvers)
+add_subdirectory(solvers/kdl)
 add_subdirectory(sim)
 add_subdirectory(bench/runner)
 add_subdirectory(bench/cli)

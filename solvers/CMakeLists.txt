@@ -2,8 +2,13 @@
 add_library(ikb_solvers
   src/bounds.cpp
   src/dls.cpp
+  src/nullspace_ke.cpp
   src/params.cpp
-  src/qp_pdnn.cpp)
+  src/pinv.cpp
+  src/qp_exact.cpp
+  src/qp_pdnn.cpp
+  src/rtk.cpp
+  src/transpose.cpp)
 add_library(ikb::solvers ALIAS ikb_solvers)
 target_include_directories(ikb_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ikb_solvers PUBLIC Eigen3::Eigen PRIVATE ikb::options)

@@ -9,22 +9,6 @@
 namespace ikb {
 namespace {
 
-// KKT conditions of min ½θ̇ᵀHθ̇ s.t. Jθ̇ = ṙ, ξ⁻ ≤ θ̇ ≤ ξ⁺ with multiplier λ of the equality
-// (Lagrangian ½θ̇ᵀHθ̇ − λᵀ(Jθ̇ − ṙ)): g = Hθ̇ − Jᵀλ is 0 on free joints, ≥ 0 at ξ⁻, ≤ 0 at ξ⁺.
-double kkt_residual(const Problem& p, const JointVec& x, const TaskVec& lambda) {
-  double r = (p.J * x - p.rdot).cwiseAbs().maxCoeff();
-  r = std::max(r, (p.lower - x).cwiseMax(0.0).maxCoeff());
-  r = std::max(r, (x - p.upper).cwiseMax(0.0).maxCoeff());
-  const JointVec g = p.H * x - p.J.transpose() * lambda;
-  const double tol = 1e-9;
-  for (int i = 0; i < kDof; ++i) {
-    if (x(i) <= p.lower(i) + tol) r = std::max(r, -g(i));
-    else if (x(i) >= p.upper(i) - tol) r = std::max(r, g(i));
-    else r = std::max(r, std::abs(g(i)));
-  }
-  return r;
-}
-
 TEST(QpPdnn, OneEulerStepIsEquation17WithTheExplicitMatrices) {
   std::mt19937_64 rng(7);
   Problem p = test::random_problem(rng);
@@ -71,7 +55,7 @@ TEST(QpPdnn, FixedPointSatisfiesTheKktConditionsOnRandomProblems) {
       net.rhs(p, net.primal(), net.dual(), dx, dy);
       if (std::max(dx.cwiseAbs().maxCoeff(), dy.cwiseAbs().maxCoeff()) < 1e-10) break;
     }
-    ASSERT_LT(kkt_residual(p, net.primal(), net.dual()), 1e-8) << "trial " << trial;
+    ASSERT_LT(test::kkt_residual(p, net.primal(), net.dual()), 1e-8) << "trial " << trial;
     EXPECT_LT((qdot - net.primal()).cwiseAbs().maxCoeff(), 1e-9);  // at the fixed point u ∈ Ω
     const bool active = ((qdot - p.lower).array() < 1e-9).any() || ((p.upper - qdot).array() < 1e-9).any();
     with_active += active;

@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "test_problems.hpp"
+
 #include "ikb/error.hpp"
 #include "ikb/sim/robot_data.hpp"
 
@@ -11,14 +13,6 @@ namespace {
 
 const std::string kScene = IKB_MODELS_DIR "/kuka_lwr/scene.xml";
 
-JointVec random_posture(const RobotModel& m, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  JointVec q;
-  for (int i = 0; i < kDof; ++i)
-    q(i) = m.limits().lower(i) + (m.limits().upper(i) - m.limits().lower(i)) * u(rng);
-  return q;
-}
-
 TEST(Sim, SiteJacobianMatchesCentralFiniteDifferences) {
   const RobotModel model(kScene);
   RobotData data(model);
@@ -26,7 +20,7 @@ TEST(Sim, SiteJacobianMatchesCentralFiniteDifferences) {
   std::mt19937_64 rng(2024);
   const double h = 1e-6;
   for (int trial = 0; trial < 200; ++trial) {
-    const JointVec q = random_posture(model, rng);
+    const JointVec q = test::random_posture(model.limits(), rng);
     data.set_positions(q);
     PositionJacobian J;
     data.site_jacobian(ee, J);
@@ -49,7 +43,7 @@ TEST(Sim, InertiaIsSymmetricPositiveDefiniteAndGivesTheKineticEnergy) {
   RobotData data(model);
   std::mt19937_64 rng(9);
   for (int trial = 0; trial < 50; ++trial) {
-    data.set_positions(random_posture(model, rng));
+    data.set_positions(test::random_posture(model.limits(), rng));
     JointMat M;
     data.inertia(M);
     EXPECT_LT((M - M.transpose()).norm(), 1e-12);
@@ -92,6 +86,71 @@ TEST(Sim, LimitsComeFromTheModel) {
   EXPECT_NEAR(model.limits().lower(1), -120.0 * M_PI / 180.0, 1e-12);
   EXPECT_NEAR(model.limits().velocity(4), 204.0 * M_PI / 180.0, 1e-12);
   EXPECT_EQ(model.joint_names().front(), "joint_1");
+}
+
+}  // namespace
+}  // namespace ikb
+
+namespace ikb {
+namespace {
+
+TEST(Sim, BiasAccelerationIsTheSecondDerivativeAlongTheVelocity) {
+  const RobotModel model(kScene);
+  RobotData data(model);
+  const int ee = model.site_id("ee");
+  std::mt19937_64 rng(31);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    const JointVec q = test::random_posture(model.limits(), rng);
+    JointVec v;
+    for (int i = 0; i < kDof; ++i) v(i) = n(rng);
+    data.set_positions(q);
+    Eigen::Vector3d lin, ang;
+    data.site_bias_acceleration(ee, v, lin, ang);
+    EXPECT_EQ(data.positions(), q);  // state restored
+    // d²/ds² x(q + s v) at s = 0 equals J̇(q, v) v for a path with constant joint velocity
+    const double h = 1e-4;
+    data.set_positions(q + h * v);
+    const Eigen::Vector3d xp = data.site_position(ee);
+    data.set_positions(q - h * v);
+    const Eigen::Vector3d xm = data.site_position(ee);
+    data.set_positions(q);
+    const Eigen::Vector3d x0 = data.site_position(ee);
+    EXPECT_LT((lin - (xp - 2 * x0 + xm) / (h * h)).norm(), 1e-5 * (1 + lin.norm())) << trial;
+    // angular: ω̇ = d/ds (Jr(q + s v) v); compare with a wider central difference
+    PositionJacobian Jp, Jr;
+    data.set_positions(q + h * v);
+    data.site_jacobian(ee, Jp, Jr);
+    const Eigen::Vector3d wp = Jr * v;
+    data.set_positions(q - h * v);
+    data.site_jacobian(ee, Jp, Jr);
+    const Eigen::Vector3d wm = Jr * v;
+    EXPECT_LT((ang - (wp - wm) / (2 * h)).norm(), 1e-6 * (1 + ang.norm())) << trial;
+  }
+}
+
+TEST(Sim, RotationJacobianMatchesFiniteDifferencesOfTheSiteFrame) {
+  const RobotModel model(kScene);
+  RobotData data(model);
+  const int ee = model.site_id("ee");
+  std::mt19937_64 rng(8);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 50; ++trial) {
+    const JointVec q = test::random_posture(model.limits(), rng);
+    data.set_positions(q);
+    PositionJacobian Jp, Jr;
+    data.site_jacobian(ee, Jp, Jr);
+    const Eigen::Matrix3d R = data.site_rotation(ee);
+    for (int j = 0; j < kDof; ++j) {
+      JointVec qp = q;
+      qp(j) += h;
+      data.set_positions(qp);
+      // (R(q + h e_j) Rᵀ − I)/h ≈ [ω]×
+      const Eigen::Matrix3d W = (data.site_rotation(ee) * R.transpose() - Eigen::Matrix3d::Identity()) / h;
+      const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
+      ASSERT_LT((Jr.col(j) - w).norm(), 1e-5) << "joint " << j;
+    }
+  }
 }
 
 }  // namespace

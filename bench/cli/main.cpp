@@ -29,6 +29,7 @@ int run_command(const RunOptions& o) {
       if (!ikb::is_solver(s))
         throw ikb::InputError("--solver: unknown solver '" + s + "'; valid: " + ikb::solver_names());
     sc.solvers = o.solvers;
+    sc.validate();
   }
   const ikb::RobotModel model(sc.model);
   model.site_id(sc.site);  // unknown site: fail before running anything
@@ -50,7 +51,7 @@ int run_command(const RunOptions& o) {
 
 int list_command() {
   for (const auto& s : ikb::solver_catalog())
-    std::printf("%-10s %s\n", std::string(s.name).c_str(), std::string(s.description).c_str());
+    std::printf("%-13s %s\n", std::string(s.name).c_str(), std::string(s.description).c_str());
   return 0;
 }
 

@@ -8,4 +8,4 @@ add_library(ikb_runner
   src/table.cpp)
 add_library(ikb::runner ALIAS ikb_runner)
 target_include_directories(ikb_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ikb_runner PUBLIC ikb::sim ikb::solvers PRIVATE yaml-cpp ikb::options)
+target_link_libraries(ikb_runner PUBLIC ikb::sim ikb::solvers PRIVATE ikb::kdl_peers yaml-cpp ikb::options)

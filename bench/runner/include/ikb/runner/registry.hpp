@@ -19,6 +19,10 @@ struct SolverInfo {
 
 std::span<const SolverInfo> solver_catalog();
 bool is_solver(std::string_view name);
+// The catalog entry of a solver; throws InputError for an unknown name.
+const SolverInfo& solver_info(std::string_view name);
+// The solvers that honour ξ±, comma-separated.
+std::string bounded_solver_names();
 // "qp-pdnn, dls": for messages that list the valid choices.
 std::string solver_names();
 // Throws InputError naming the unknown solver and the valid ones.
