@@ -49,3 +49,27 @@ TEST(VelocityBounds, BeyondALimitTheIntervalAsksToComeBackWithinTheVelocityLimit
 
 }  // namespace
 }  // namespace ikb
+
+namespace ikb {
+namespace {
+
+TEST(AccelerationBounds, Eq26TakesTheTightestOfPositionVelocityAndAcceleration) {
+  JointLimits l;
+  l.lower.setConstant(-2.0);
+  l.upper.setConstant(2.0);
+  l.velocity.setConstant(1.0);
+  const JointVec amax = JointVec::Constant(10.0);
+  JointVec theta = JointVec::Zero(), qdot = JointVec::Zero();
+  theta(0) = 1.75;  // ηpθ⁺ − θ = 0.05 → μp·0.05 = 1.0 is the tightest upper bound
+  qdot(1) = 0.9;    // μv(θ̇⁺ − θ̇) = 20·0.1 = 2 is the tightest upper bound
+  JointVec lo, hi;
+  acceleration_bounds(theta, qdot, l, amax, 20.0, 0.9, 20.0, lo, hi);
+  EXPECT_NEAR(hi(0), 20.0 * (0.9 * 2.0 - 1.75), 1e-12);
+  EXPECT_NEAR(hi(1), 2.0, 1e-12);
+  EXPECT_NEAR(lo(1), -10.0, 1e-12);  // μv(−1 − 0.9) = −38 and μp(−1.8) = −36 lie beyond θ̈⁻
+  EXPECT_NEAR(hi(2), 10.0, 1e-12);
+  EXPECT_TRUE((lo.array() <= hi.array()).all());
+}
+
+}  // namespace
+}  // namespace ikb

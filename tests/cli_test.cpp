@@ -73,7 +73,7 @@ TEST(Cli, RunWritesTheDesignFormatsAndNoTemporaryFiles) {
     std::ifstream trace(dir / "out" / solver / "trace.csv");
     std::string header;
     std::getline(trace, header);
-    EXPECT_EQ(header, "t,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7,x,y,z,xd,yd,zd,err,ke");
+    EXPECT_EQ(header, "t,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7,x,y,z,xd,yd,zd,err,ke,ke_true,err_rot");
     long rows = 0;
     for (std::string line; std::getline(trace, line);) ++rows;
     EXPECT_EQ(rows, 2500);  // 2 s approach + 0.5 s at 1 ms
@@ -99,7 +99,7 @@ TEST(Cli, UnknownSolverOnTheCommandLineListsTheValidOnes) {
   std::ofstream(dir / "s.yaml") << scenario_text();
   const Result r = ikbench("run " + (dir / "s.yaml").string() + " --solver nope --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("--solver: unknown solver 'nope'; valid: qp-pdnn, dls"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--solver: unknown solver 'nope'; valid: qp-pdnn, "), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 

@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"empty", "", {"empty"}},
         BadCase{"unknown_key", V + "colour: red\n", {"colour", "unknown key", "dt"}},
         BadCase{"unknown_nested_key", replace(V, "  k: 0.4", "  k: 0.4\n  omega: 2"), {"trajectory.omega", "unknown key", "A"}},
-        BadCase{"unknown_solver", replace(V, "[qp-pdnn, dls]", "[qp-pdnn, magic]"), {"solvers", "magic", "qp-pdnn, dls"}},
+        BadCase{"unknown_solver", replace(V, "[qp-pdnn, dls]", "[qp-pdnn, magic]"), {"solvers", "magic", "valid: qp-pdnn, "}},
         BadCase{"unknown_solver_param", replace(V, "gamma: 50", "gamma: 50\n    beta: 1"), {"solver_params.qp-pdnn.beta", "unknown key"}},
         BadCase{"zero_dt", replace(V, "dt: 0.001", "dt: 0"), {"dt", "> 0"}},
         BadCase{"negative_dt", replace(V, "dt: 0.001", "dt: -0.001"), {"dt", "> 0"}},

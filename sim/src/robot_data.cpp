@@ -34,6 +34,33 @@ void RobotData::site_jacobian(int site, PositionJacobian& J) {
   mj_jacSite(model_.mj(), data_.get(), J.data(), nullptr, site);
 }
 
+void RobotData::site_jacobian(int site, PositionJacobian& Jp, PositionJacobian& Jr) {
+  mj_jacSite(model_.mj(), data_.get(), Jp.data(), Jr.data(), site);
+}
+
+void RobotData::site_bias_acceleration(int site, const JointVec& qdot, Eigen::Vector3d& linear,
+                                       Eigen::Vector3d& angular) {
+  const JointVec theta = theta_;
+  const double speed = qdot.norm();
+  // step along θ̇ of 1e-6 rad: truncation O(h²) ≈ 1e-12, rounding ≈ 1e-10 relative
+  const double h = speed > 0 ? 1e-6 / speed : 0.0;
+  if (h == 0.0) {
+    linear.setZero();
+    angular.setZero();
+    return;
+  }
+  PositionJacobian Jp, Jr;
+  set_positions(theta + h * qdot);
+  site_jacobian(site, Jp, Jr);
+  linear = Jp * qdot;
+  angular = Jr * qdot;
+  set_positions(theta - h * qdot);
+  site_jacobian(site, Jp, Jr);
+  linear = (linear - Jp * qdot) / (2 * h);
+  angular = (angular - Jr * qdot) / (2 * h);
+  set_positions(theta);
+}
+
 void RobotData::inertia(JointMat& M) {
   mj_crb(model_.mj(), data_.get());
   compat::full_inertia(model_.mj(), data_.get(), scratch_.data());

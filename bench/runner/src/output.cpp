@@ -43,7 +43,7 @@ std::string trace_header() {
   std::string h = "t";
   for (int i = 1; i <= kDof; ++i) h += ",q" + std::to_string(i);
   for (int i = 1; i <= kDof; ++i) h += ",dq" + std::to_string(i);
-  return h + ",x,y,z,xd,yd,zd,err,ke";
+  return h + ",x,y,z,xd,yd,zd,err,ke,ke_true,err_rot";
 }
 
 void write_file_atomic(const fs::path& file, const std::string& content) {
@@ -78,6 +78,8 @@ void write_trace_csv(const fs::path& file, const std::vector<TraceRow>& trace) {
     for (int i = 0; i < 3; ++i) out += ',', append(out, r.xd(i));
     out += ',', append(out, r.err);
     out += ',', append(out, r.ke);
+    out += ',', append(out, r.ke_true);
+    out += ',', append(out, r.err_rot);
     out += '\n';
   }
   write_file_atomic(file, out);
@@ -107,6 +109,7 @@ std::string summary_json(const Summary& s) {
     out += "\": " + std::to_string(s.status_counts[static_cast<std::size_t>(i)]);
   }
   out += "},\n";
+  append_json(out, "mean_kinetic_energy_true", s.mean_kinetic_energy_true);
   append_json(out, "completed_s", s.completed_s, true);
   return out + "}\n";
 }

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "ikb/sim/robot_data.hpp"
 #include "ikb/solvers/bounds.hpp"
 #include "ikb/runner/registry.hpp"
@@ -11,8 +13,8 @@
 namespace ikb {
 namespace {
 
-// |θ̇ᵢ| above this, or a non-finite value, ends the run as diverged (rad/s).
-constexpr double kDivergedVelocity = 1e6;
+// |θ̇ᵢ| (rad/s) or |θ̈ᵢ| (rad/s²) above this, or a non-finite value, ends the run as diverged.
+constexpr double kDivergedOutput = 1e6;
 
 Summary summarise(const Scenario& sc, const std::string& solver, const RobotModel& model,
                   const std::vector<TraceRow>& trace, std::vector<std::int64_t>& times) {
@@ -24,7 +26,7 @@ Summary summarise(const Scenario& sc, const std::string& solver, const RobotMode
   s.duration = sc.duration;
   s.steps = static_cast<long long>(trace.size());
   const JointLimits& lim = model.limits();
-  double err_sum = 0, ke_sum = 0;
+  double err_sum = 0, ke_sum = 0, ke_true_sum = 0;
   long long n_main = 0;
   s.min_limit_margin_rad = INFINITY;
   for (const auto& r : trace) {
@@ -35,13 +37,17 @@ Summary summarise(const Scenario& sc, const std::string& solver, const RobotMode
     if (r.t >= 0) {  // eq. 31 over [0, T], rectangle rule on the control grid
       err_sum += r.err;
       ke_sum += r.ke;
+      ke_true_sum += r.ke_true;
       s.max_error_m = std::max(s.max_error_m, r.err);
       ++n_main;
     }
   }
-  if (n_main > 0) {
+  if (n_main == 0) {  // diverged before t = 0: nothing to average (written as null)
+    s.mean_error_m = s.max_error_m = s.mean_kinetic_energy = s.mean_kinetic_energy_true = NAN;
+  } else {
     s.mean_error_m = err_sum / static_cast<double>(n_main);
     s.mean_kinetic_energy = ke_sum / static_cast<double>(n_main);
+    s.mean_kinetic_energy_true = ke_true_sum / static_cast<double>(n_main);
   }
   if (!times.empty()) {
     double sum = 0;
@@ -57,10 +63,14 @@ Summary summarise(const Scenario& sc, const std::string& solver, const RobotMode
 
 }  // namespace
 
-RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::string& solver_name) {
+RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::string& solver_name,
+                        const StepHook& hook) {
   auto solver = make_solver(solver_name, sc.solver_options);
   const int site = model.site_id(sc.site);
   RobotData data(model);
+  const bool pose = sc.task == Task::pose;
+  const bool accel = sc.level == Level::acceleration;
+  const int m = pose ? 6 : 3;
 
   const long long n_approach = std::llround(sc.approach_duration / sc.dt);
   const long long n_main = std::llround(sc.duration / sc.dt);
@@ -71,17 +81,22 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   std::vector<std::int64_t> times(static_cast<std::size_t>(n_total));
 
   Problem p;
-  p.H = sc.H_diagonal.asDiagonal();
+  const JointMat H_fixed = sc.H_diagonal.asDiagonal();
+  // eq. 20 minimises ½θ̈ᵀθ̈ at the acceleration level; eq. 5 uses the scenario's H
+  p.H = accel ? JointMat::Identity() : H_fixed;
   p.dt = sc.dt;
   p.q_lower = model.limits().lower;
   p.q_upper = model.limits().upper;
-  p.J.resize(3, kDof);
-  p.rdot.resize(3);
-  PositionJacobian J;
-  JointVec theta = sc.initial_posture, qdot;
+  p.J.resize(m, kDof);
+  p.rdot.resize(m);
+  PositionJacobian Jp, Jr;
+  JointMat M;
+  JointVec theta = sc.initial_posture, qdot = JointVec::Zero(), out;
+  Eigen::Vector3d bias_lin = Eigen::Vector3d::Zero(), bias_ang = Eigen::Vector3d::Zero();
 
   data.set_positions(theta);
   const Eigen::Vector3d r_start = data.site_position(site);
+  const Eigen::Matrix3d R_desired = data.site_rotation(site);  // pose task: hold the start orientation
   const Eigen::Vector3d r_goal = sc.trajectory.position(0.0);
   const double t0 = -static_cast<double>(n_approach) * sc.dt;
   const Eigen::Vector3d v_approach =
@@ -93,28 +108,49 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   for (long long i = 0; i < n_total; ++i) {
     const double t = static_cast<double>(i - n_approach) * sc.dt;
     data.set_positions(theta);
+    if (accel) data.site_bias_acceleration(site, qdot, bias_lin, bias_ang);  // J̇θ̇ of eq. 21
     const Eigen::Vector3d r = data.site_position(site);
+    const Eigen::Matrix3d R = data.site_rotation(site);
+    data.site_jacobian(site, Jp, Jr);
+    data.inertia(M);
+    p.J.topRows<3>() = Jp;
+    if (pose) p.J.bottomRows<3>() = Jr;
+    if (sc.h_mode == HMode::mass && !accel) p.H = M;  // true kinetic energy ½θ̇ᵀM(θ)θ̇
+
     // desired point: constant-velocity approach before t = 0, then eq. 29
-    Eigen::Vector3d rd, vd;
+    Eigen::Vector3d rd, vd, ad = Eigen::Vector3d::Zero();
     if (t < 0) {
       rd = r_start + (t - t0) * v_approach;
       vd = v_approach;
     } else {
       rd = sc.trajectory.position(t);
       vd = sc.trajectory.velocity(t);
+      ad = sc.trajectory.acceleration(t);
     }
-    data.site_jacobian(site, J);
-    p.J = J;
+    const Eigen::AngleAxisd rot_err(R_desired * R.transpose());
+    const Eigen::Vector3d e_rot = rot_err.angle() * rot_err.axis();  // rotation vector, world
+
+    if (!accel) {
+      p.rdot.head<3>() = vd + sc.tracking_gain * (rd - r);  // eq. 30
+      if (pose) p.rdot.tail<3>() = sc.tracking_gain * e_rot;
+      velocity_bounds(theta, model.limits(), sc.mu_p, p.lower, p.upper);  // eq. 10
+    } else {
+      const AccelerationSettings& a = sc.acceleration;
+      // r̈_α = r̈ − J̇θ̇ (eq. 21) with PD tracking r̈ = r̈_d + kd(ṙ_d − ṙ) + kp(r_d − r)
+      p.rdot.head<3>() = ad + a.kd * (vd - Jp * qdot) + a.kp * (rd - r) - bias_lin;
+      if (pose) p.rdot.tail<3>() = -a.kd * (Jr * qdot) + a.kp * e_rot - bias_ang;
+      acceleration_bounds(theta, qdot, model.limits(), a.limit, a.mu_p, a.eta_p, a.mu_v, p.lower,
+                          p.upper);  // eq. 26
+    }
     p.theta = theta;
-    p.rdot = vd + sc.tracking_gain * (rd - r);  // eq. 30
-    velocity_bounds(theta, model.limits(), sc.mu_p, p.lower, p.upper);  // eq. 10
+    if (hook) hook(StepView{t, rd, vd, p});
 
     const auto start = std::chrono::steady_clock::now();
-    StepResult step = solver->solve(p, qdot);
+    StepResult step = solver->solve(p, out);
     const auto stop = std::chrono::steady_clock::now();
 
-    if (step.status == Status::diverged || !qdot.allFinite() ||
-        qdot.cwiseAbs().maxCoeff() > kDivergedVelocity) {
+    if (step.status == Status::diverged || !out.allFinite() ||
+        out.cwiseAbs().maxCoeff() > kDivergedOutput) {
       worst = Status::diverged;
       ++counts[static_cast<int>(Status::diverged)];
       break;  // nothing non-finite reaches the trace
@@ -124,6 +160,9 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     times[static_cast<std::size_t>(rows)] =
         std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
 
+    // θ̇ of this row: the solver's output, or at the acceleration level θ̇ + Δt θ̈ (semi-implicit
+    // Euler, so that θ of the next row is θ + Δt θ̇ as at the velocity level)
+    qdot = accel ? JointVec(qdot + sc.dt * out) : out;
     TraceRow& row = result.trace[static_cast<std::size_t>(rows++)];
     row.t = t;
     row.q = theta;
@@ -131,7 +170,9 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     row.x = r;
     row.xd = rd;
     row.err = (r - rd).norm();
-    row.ke = 0.5 * qdot.dot(p.H * qdot);
+    row.ke = 0.5 * qdot.dot((sc.h_mode == HMode::mass ? M : H_fixed) * qdot);
+    row.ke_true = 0.5 * qdot.dot(M * qdot);
+    row.err_rot = rot_err.angle();
 
     theta += sc.dt * qdot;  // eq. 32
     if (solver->clamps_at_limits())

@@ -72,6 +72,45 @@ void read_solver_options(YamlFields& f, SolverOptions& o) {
   f.finish();
 }
 
+// `extends: other.yaml`: the other file's mappings, with this file's keys laid over them
+// (recursively for mappings; lists and scalars are replaced whole).
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node& b = base;
+    out[key] = b[key] ? merged(b[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+YAML::Node load_yaml(const std::string& path, int depth) {
+  if (!fs::is_regular_file(path)) throw InputError(path + ": scenario file not found or not a file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(path + ": empty scenario file");
+  const YAML::Node& croot = root;  // const lookups never insert keys
+  if (!croot.IsMap() || !croot["extends"]) return root;
+  const YAML::Node ext = croot["extends"];
+  if (!ext.IsScalar() || depth > 8)
+    throw InputError(path + ": extends: must name one scenario file (at most 8 levels deep)");
+  const std::string base_path = (fs::path(path).parent_path() / ext.Scalar()).lexically_normal().string();
+  YAML::Node base = load_yaml(base_path, depth + 1);
+  // paths in the base file stay relative to the base file
+  const YAML::Node& cbase = base;
+  for (const char* key : {"model", "urdf"})
+    if (cbase[key] && !croot[key])
+      base[key] = fs::absolute(fs::path(base_path).parent_path() / cbase[key].Scalar()).lexically_normal().string();
+  base.remove("name");  // a scenario is named after its own file unless it says otherwise
+  root.remove("extends");
+  return merged(base, root);
+}
+
 }  // namespace
 
 void Scenario::validate() const {
@@ -96,6 +135,11 @@ void Scenario::validate() const {
   if (solvers.empty()) fail(*this, "solvers", "must name at least one of " + solver_names());
   for (const auto& s : solvers)
     if (!is_solver(s)) fail(*this, "solvers", "unknown solver '" + s + "'; valid: " + solver_names());
+  if (level == Level::acceleration)
+    for (const auto& s : solvers)
+      if (!solver_info(s).takes_bounds)
+        fail(*this, "level", "acceleration-level runs need a solver that takes the bounds of eq. 26 (" +
+                                 bounded_solver_names() + "); '" + s + "' does not");
   solver_options.validate(file + ": solver_params.");
 }
 
@@ -103,15 +147,7 @@ Scenario load_scenario(const std::string& path) {
   Scenario s;
   s.file = path;
   s.name = fs::path(path).stem().string();
-  if (!fs::is_regular_file(path)) throw InputError(path + ": scenario file not found or not a file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
-  if (!root || root.IsNull()) throw InputError(path + ": empty scenario file");
-
+  const YAML::Node root = load_yaml(path, 0);
   YamlFields f(root, path, "");
   std::string model;
   f.string("name", s.name);
@@ -143,7 +179,31 @@ Scenario load_scenario(const std::string& path) {
   }
   f.number("tracking_gain", s.tracking_gain, non_negative, "a finite number >= 0 (1/s)");
   f.number("mu_p", s.mu_p, positive, "a finite number > 0 (1/s)");
-  f.vector("H", s.H_diagonal, positive, "finite numbers > 0, the diagonal of H");
+  if (f.has("H") && f.child("H").IsScalar()) {
+    std::string h;
+    f.string("H", h, {"paper", "identity", "mass"});
+    if (h == "identity") s.H_diagonal.setOnes();
+    if (h == "mass") s.h_mode = HMode::mass;
+  } else {
+    f.vector("H", s.H_diagonal, positive, "finite numbers > 0, the diagonal of H; or paper, identity, mass");
+  }
+  std::string task = "position";
+  f.string("task", task, {"position", "pose"});
+  s.task = task == "pose" ? Task::pose : Task::position;
+  std::string level = "velocity";
+  f.string("level", level, {"velocity", "acceleration"});
+  s.level = level == "acceleration" ? Level::acceleration : Level::velocity;
+  if (f.has("acceleration")) {
+    YamlFields a(f.child("acceleration"), path, "acceleration.");
+    AccelerationSettings& acc = s.acceleration;
+    a.number("kp", acc.kp, non_negative, "a finite number >= 0 (1/s^2)");
+    a.number("kd", acc.kd, non_negative, "a finite number >= 0 (1/s)");
+    a.number("mu_p", acc.mu_p, positive, "a finite number > 0 (1/s^2)");
+    a.number("eta_p", acc.eta_p, [](double v) { return v > 0 && v <= 1; }, "a number in (0, 1]");
+    a.number("mu_v", acc.mu_v, positive, "a finite number > 0 (1/s)");
+    a.vector("limit", acc.limit, positive, "finite accelerations > 0 in rad/s^2");
+    a.finish();
+  }
   f.string_list("solvers", s.solvers);
   for (const auto& name : s.solvers)
     if (!is_solver(name))

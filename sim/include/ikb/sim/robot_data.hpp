@@ -27,6 +27,12 @@ class RobotData {
   Eigen::Matrix3d site_rotation(int site) const;
   // 3 × 7 position Jacobian of a site, ∂x/∂θ (eq. 1), by mj_jacSite.
   void site_jacobian(int site, PositionJacobian& J);
+  // Position and rotation Jacobians (ω = Jr θ̇, world frame) of a site.
+  void site_jacobian(int site, PositionJacobian& Jp, PositionJacobian& Jr);
+  // J̇θ̇ of a site (position rows, then rotation rows) at the current θ, by central differences
+  // of the Jacobian along θ̇: (J(θ + hθ̇) − J(θ − hθ̇)) θ̇ / 2h. Leaves the state at θ.
+  void site_bias_acceleration(int site, const JointVec& qdot, Eigen::Vector3d& linear,
+                              Eigen::Vector3d& angular);
   // 7 × 7 joint-space inertia matrix M(θ), by mj_crb + mj_fullM.
   void inertia(JointMat& M);
 

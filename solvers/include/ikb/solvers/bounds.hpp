@@ -17,3 +17,14 @@ void velocity_bounds(const JointVec& theta, const JointLimits& limits, double mu
                      JointVec& lower, JointVec& upper);
 
 }  // namespace ikb
+
+namespace ikb {
+
+// Eq. 26, the acceleration-level bounds:
+//   ξ⁻ = max(μp(ηpθ⁻ − θ), μv(θ̇⁻ − θ̇), θ̈⁻),  ξ⁺ = min(μp(ηpθ⁺ − θ), μv(θ̇⁺ − θ̇), θ̈⁺).
+// As in velocity_bounds, both ends are kept within ±θ̈⁺ and ξ⁻ ≤ ξ⁺.
+void acceleration_bounds(const JointVec& theta, const JointVec& qdot, const JointLimits& limits,
+                         const JointVec& accel_limit, double mu_p, double eta_p, double mu_v,
+                         JointVec& lower, JointVec& upper);
+
+}  // namespace ikb

@@ -8,7 +8,7 @@
 
 namespace ikb {
 
-// Header of trace.csv: t,q1..q7,dq1..dq7,x,y,z,xd,yd,zd,err,ke
+// Header of trace.csv: t,q1..q7,dq1..dq7,x,y,z,xd,yd,zd,err,ke (DESIGN.md), then ke_true,err_rot
 std::string trace_header();
 void write_trace_csv(const std::filesystem::path& file, const std::vector<TraceRow>& trace);
 std::string summary_json(const Summary& s);

@@ -12,6 +12,20 @@
 
 namespace ikb {
 
+enum class Task { position, pose };          // m = 3, or m = 6 (orientation as a rotation vector)
+enum class Level { velocity, acceleration };  // eqs. 5-9, or eqs. 20-26
+enum class HMode { diagonal, mass };          // H of eq. 5: a fixed diagonal, or M(θ) each step
+
+// Section 3 of the paper (eqs. 20-26): PD tracking and the acceleration bounds of eq. 26.
+struct AccelerationSettings {
+  double kp = 100.0;   // r̈ = r̈_d + kd(ṙ_d − ṙ) + kp(r_d − r), 1/s²
+  double kd = 20.0;    // 1/s (kp = ω², kd = 2ω: critically damped at ω = 10 rad/s)
+  double mu_p = 20.0;  // μp of eq. 26, 1/s²
+  double eta_p = 0.9;  // ηp of eq. 26: the share of the position range that is used
+  double mu_v = 20.0;  // μv of eq. 26, 1/s
+  JointVec limit = JointVec::Constant(10.0);  // θ̈⁺ = −θ̈⁻, rad/s² (not in the KUKA data: chosen)
+};
+
 struct Scenario {
   std::string name = "figure8";  // the file's stem
   std::string file;              // where it was read from (for messages)
@@ -25,6 +39,10 @@ struct Scenario {
   double tracking_gain = 0.2;    // g of eq. 30, 1/s
   double mu_p = 25.0;            // μp of eq. 10, 1/s
   JointVec H_diagonal = (JointVec() << 1, 1, 1, 1, 0.1, 0.1, 0.1).finished();  // eq. 5
+  HMode h_mode = HMode::diagonal;  // `H: paper | identity | mass | [7 numbers]`
+  Task task = Task::position;
+  Level level = Level::velocity;
+  AccelerationSettings acceleration;
   std::vector<std::string> solvers{"qp-pdnn", "dls"};
   SolverOptions solver_options;
   std::uint64_t seed = 1;        // for the seeded parts of later modes
