@@ -1,0 +1,60 @@
+// Counting every heap allocation of the test binary: glibc's malloc family is interposed here
+// (operator new, Eigen's aligned_malloc and C code all end in it) and forwards to __libc_*.
+#include "alloc_counter.hpp"
+
+#include <cerrno>
+#include <cstddef>
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+}
+
+namespace {
+thread_local bool counting = false;  // constant-initialised TLS: no allocation to reach it
+thread_local std::size_t count = 0;
+inline void seen() {
+  if (counting) ++count;
+}
+}  // namespace
+
+namespace ikb::test {
+void alloc_counter_start() {
+  count = 0;
+  counting = true;
+}
+std::size_t alloc_counter_stop() {
+  counting = false;
+  return count;
+}
+}  // namespace ikb::test
+
+extern "C" {
+void* malloc(std::size_t n) {
+  seen();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  seen();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) {
+  seen();
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t align, std::size_t n) {
+  seen();
+  return __libc_memalign(align, n);
+}
+void* aligned_alloc(std::size_t align, std::size_t n) {
+  seen();
+  return __libc_memalign(align, n);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t n) {
+  seen();
+  *out = __libc_memalign(align, n);
+  return *out ? 0 : ENOMEM;
+}
+}
