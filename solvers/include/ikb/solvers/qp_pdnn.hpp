@@ -24,6 +24,9 @@ class QpPdnn final : public Solver {
   void rhs(const Problem& p, const JointVec& x, const TaskVec& y, JointVec& dx, TaskVec& dy) const;
 
  private:
+  template <int M>
+  void integrate(const Problem& p);  // `iterations` network steps with fixed-size m = M
+
   PdnnParams params_;
   JointVec x_ = JointVec::Zero();
   TaskVec y_;
