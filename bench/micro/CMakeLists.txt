@@ -1,1 +1,11 @@
-# Microbenchmarks (Google Benchmark): added with the solver family.
+# Microbenchmarks (Google Benchmark; find_package(benchmark) is in the top-level CMakeLists.txt).
+# ikb::micro_recorder: the recorded figure-eight Problem sequence, shared with the perf gate.
+add_library(ikb_micro_recorder problem_recorder.cpp)
+add_library(ikb::micro_recorder ALIAS ikb_micro_recorder)
+target_include_directories(ikb_micro_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ikb_micro_recorder PUBLIC ikb::runner ikb::sim ikb::solvers PRIVATE ikb::options)
+
+add_executable(ikb_micro micro_main.cpp)
+target_link_libraries(ikb_micro PRIVATE ikb::micro_recorder ikb::kdl_peers ikb::runner
+  benchmark::benchmark ikb::options)
+target_compile_definitions(ikb_micro PRIVATE IKB_SOURCE_DIR="${IKB_SOURCE_DIR}")

@@ -1,0 +1,200 @@
+// ikb_micro — Google Benchmark microbenchmarks (DESIGN.md "Benchmarks"): the model and the
+// paper's scenario are loaded once, a fixed sequence of kSteps consecutive figure-eight control
+// steps is recorded with dls (problem_recorder.hpp), and then
+//   BM_SolverStep/<name>      solver.solve() alone, every solver of ikb::solver_catalog(), over
+//                             the recorded sequence (cyclic; reset() before); counters:
+//                             iterations (mean per step), non_ok (share of steps not Status::ok)
+//   BM_Kinematics             RobotData::set_positions + site_jacobian (3 × 7)
+//   BM_FullControlStep/<name> kinematics + Jacobian + ṙ of eq. 30 + ξ± of eq. 10 + solve: one
+//                             iteration of bench/runner/src/run.cpp's loop (without the trace row)
+//   BM_KdlWdlsCartToJnt       KDL::ChainIkSolverVel_wdls::CartToJnt called directly, m = 3 task
+//                             weights, same postures: the cost of KDL itself, without our wrapper
+//   BM_PdnnEulerIteration     one Euler step of qp-pdnn's network (iterations = 1) on a fixed problem
+//   BM_PdnnEulerIterationInLoop  the same step inside a solve() of 100 steps (counter s_per_iteration)
+// Times are per control step. `--benchmark_format=json --benchmark_out=FILE` write JSON.
+#include <benchmark/benchmark.h>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <kdl/chainiksolvervel_wdls.hpp>
+
+#include "ikb/kdl/kdl_peers.hpp"
+#include "ikb/runner/registry.hpp"
+#include "ikb/runner/scenario.hpp"
+#include "ikb/sim/robot_data.hpp"
+#include "ikb/solvers/bounds.hpp"
+#include "ikb/solvers/qp_pdnn.hpp"
+#include "problem_recorder.hpp"
+
+#ifndef IKB_SOURCE_DIR
+#error "IKB_SOURCE_DIR must be defined by the build"
+#endif
+
+namespace ikb::micro {
+namespace {
+
+constexpr int kSteps = 2000;  // N consecutive control steps (2 s at Δt = 1 ms) from t = 0
+const std::string kScenarioPath = IKB_SOURCE_DIR "/scenarios/figure8.yaml";
+
+struct Fixture {
+  Scenario scenario = load_scenario(kScenarioPath);
+  RobotModel model{scenario.model};
+  int site = model.site_id(scenario.site);
+  std::vector<RecordedStep> steps = record_figure_eight(scenario, model, kSteps);
+};
+
+// Loaded once, on first use (after main has parsed the flags).
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_SolverStep(benchmark::State& state, const std::string& name) {
+  Fixture& f = fixture();
+  auto solver = make_solver(name, f.scenario.solver_options);
+  solver->reset();
+  JointVec qdot = JointVec::Zero();
+  std::size_t i = 0;
+  long long iterations = 0, non_ok = 0;
+  for (auto _ : state) {
+    const StepResult r = solver->solve(f.steps[i].problem, qdot);
+    benchmark::DoNotOptimize(qdot.data());
+    benchmark::ClobberMemory();
+    iterations += r.iterations;
+    non_ok += r.status != Status::ok;
+    if (++i == f.steps.size()) i = 0;  // cyclic; the solver's state carries over the wrap
+  }
+  state.counters["iterations"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["non_ok"] = benchmark::Counter(static_cast<double>(non_ok), benchmark::Counter::kAvgIterations);
+}
+
+void BM_Kinematics(benchmark::State& state) {
+  Fixture& f = fixture();
+  RobotData data(f.model);
+  PositionJacobian J;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    data.set_positions(f.steps[i].problem.theta);
+    data.site_jacobian(f.site, J);
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+    if (++i == f.steps.size()) i = 0;
+  }
+}
+BENCHMARK(BM_Kinematics);
+
+void BM_FullControlStep(benchmark::State& state, const std::string& name) {
+  Fixture& f = fixture();
+  const Scenario& sc = f.scenario;
+  auto solver = make_solver(name, sc.solver_options);
+  solver->reset();
+  RobotData data(f.model);
+  Problem p = f.steps[0].problem;  // H, Δt, limits, sizes
+  PositionJacobian J;
+  JointVec qdot = JointVec::Zero();
+  std::size_t i = 0;
+  long long non_ok = 0;
+  for (auto _ : state) {
+    const RecordedStep& s = f.steps[i];
+    const JointVec& theta = s.problem.theta;
+    data.set_positions(theta);
+    const Eigen::Vector3d r = data.site_position(f.site);
+    const Eigen::Vector3d rd = sc.trajectory.position(s.t);  // eq. 29
+    const Eigen::Vector3d vd = sc.trajectory.velocity(s.t);
+    data.site_jacobian(f.site, J);
+    p.J = J;
+    p.theta = theta;
+    p.rdot = vd + sc.tracking_gain * (rd - r);                           // eq. 30
+    velocity_bounds(theta, f.model.limits(), sc.mu_p, p.lower, p.upper);  // eq. 10
+    const StepResult res = solver->solve(p, qdot);
+    benchmark::DoNotOptimize(qdot.data());
+    benchmark::ClobberMemory();
+    non_ok += res.status != Status::ok;
+    if (++i == f.steps.size()) i = 0;
+  }
+  state.counters["non_ok"] = benchmark::Counter(static_cast<double>(non_ok), benchmark::Counter::kAvgIterations);
+}
+
+void BM_KdlWdlsCartToJnt(benchmark::State& state) {
+  Fixture& f = fixture();
+  const KdlParams& kp = f.scenario.solver_options.kdl;
+  const KDL::Chain chain = kdl_chain_from_urdf(kp);
+  KDL::ChainIkSolverVel_wdls ik(chain);
+  ik.setLambda(kp.lambda);
+  Eigen::MatrixXd ts = Eigen::MatrixXd::Zero(6, 6);
+  ts.diagonal().head<3>().setOnes();  // m = 3: track the position only
+  ik.setWeightTS(ts);
+  KDL::JntArray q(kDof), qdot(kDof);
+  KDL::Twist twist = KDL::Twist::Zero();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Problem& p = f.steps[i].problem;
+    for (int j = 0; j < kDof; ++j) q(static_cast<unsigned>(j)) = p.theta(j);
+    twist.vel = KDL::Vector(p.rdot(0), p.rdot(1), p.rdot(2));
+    benchmark::DoNotOptimize(ik.CartToJnt(q, twist, qdot));
+    benchmark::ClobberMemory();
+    if (++i == f.steps.size()) i = 0;
+  }
+}
+BENCHMARK(BM_KdlWdlsCartToJnt);
+
+void BM_PdnnEulerIteration(benchmark::State& state) {
+  Fixture& f = fixture();
+  PdnnParams params = f.scenario.solver_options.pdnn;
+  params.iterations = 1;
+  params.integrator = Integrator::euler;
+  QpPdnn pdnn(params);
+  const Problem& p = f.steps[f.steps.size() / 2].problem;  // a fixed problem, mid-sequence
+  JointVec qdot;
+  for (auto _ : state) {
+    pdnn.solve(p, qdot);
+    benchmark::DoNotOptimize(qdot.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_PdnnEulerIteration);
+
+// The same Euler iteration without the per-call work (copies in, projection out): one solve()
+// of `iterations` = 100 network steps; the counter s_per_iteration divides by 100.
+void BM_PdnnEulerIterationInLoop(benchmark::State& state) {
+  Fixture& f = fixture();
+  PdnnParams params = f.scenario.solver_options.pdnn;
+  params.iterations = 100;
+  params.integrator = Integrator::euler;
+  QpPdnn pdnn(params);
+  const Problem& p = f.steps[f.steps.size() / 2].problem;
+  JointVec qdot;
+  for (auto _ : state) {
+    pdnn.solve(p, qdot);
+    benchmark::DoNotOptimize(qdot.data());
+    benchmark::ClobberMemory();
+  }
+  // seconds per network step (printed with an SI prefix, e.g. "50n")
+  state.counters["s_per_iteration"] = benchmark::Counter(
+      100.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PdnnEulerIterationInLoop);
+
+}  // namespace
+}  // namespace ikb::micro
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  try {
+    for (const auto& info : ikb::solver_catalog()) {
+      const std::string name(info.name);
+      benchmark::RegisterBenchmark(("BM_SolverStep/" + name).c_str(), ikb::micro::BM_SolverStep, name);
+      benchmark::RegisterBenchmark(("BM_FullControlStep/" + name).c_str(), ikb::micro::BM_FullControlStep, name);
+    }
+    ikb::micro::fixture();  // load and record before any timing; fail early on bad input
+  } catch (const std::exception& e) {
+    std::cerr << "ikb_micro: " << e.what() << "\n";
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,25 @@
+#include "problem_recorder.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ikb/runner/run.hpp"
+
+namespace ikb::micro {
+
+std::vector<RecordedStep> record_figure_eight(const Scenario& sc, const RobotModel& model, int steps,
+                                              const std::string& solver_name) {
+  Scenario s = sc;
+  s.duration = steps * sc.dt;
+  std::vector<RecordedStep> out;
+  out.reserve(static_cast<std::size_t>(steps));
+  const RunResult run = run_kinematic(s, model, solver_name, [&](const StepView& v) {
+    if (v.t >= 0 && static_cast<int>(out.size()) < steps) out.push_back({v.t, v.rd, v.vd, v.problem});
+  });
+  if (static_cast<int>(out.size()) < steps || run.summary.status == "diverged")
+    throw std::runtime_error("record_figure_eight: " + solver_name + " diverged at t = " +
+                             std::to_string(run.summary.completed_s));
+  return out;
+}
+
+}  // namespace ikb::micro
