@@ -1,6 +1,6 @@
 #include "ikb/solvers/nullspace_ke.hpp"
 
-#include <Eigen/SVD>
+#include "svd_pinv.hpp"
 
 namespace ikb {
 
@@ -9,22 +9,11 @@ StepResult NullspaceKe::solve(const Problem& p, JointVec& qdot) {
     qdot.setZero();
     return {Status::diverged, 1};
   }
-  const Eigen::JacobiSVD<TaskJacobian> svd(p.J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const auto& s = svd.singularValues();
-  const auto& V = svd.matrixV();
-  const double keep_above = kRankTol * (s.size() > 0 ? s(0) : 0.0);
-  TaskVec c = svd.matrixU().transpose() * p.rdot;
-  int rank = 0;  // the kept σᵢ are the leading ones (descending order)
-  for (int i = 0; i < c.size(); ++i) {
-    if (s(i) > 0.0 && s(i) >= keep_above) {
-      c(i) /= s(i);
-      rank = i + 1;
-    } else {
-      c(i) = 0.0;
-    }
-  }
-  // eq. 2: θ̇₀ = J⁺ṙ
-  const JointVec qdot0 = V.leftCols(c.size()) * c;
+  const SvdPseudoInverse pinv(p.J, kRankTol);
+  JointVec qdot0;
+  pinv.solve(p.rdot, qdot0);  // eq. 2: θ̇₀ = J⁺ṙ
+  const JointMat& V = pinv.V();
+  const int rank = pinv.rank();
   // ref. [4]: θ̇ = θ̇₀ − k (I − J⁺J) ∇(½θ̇ᵀHθ̇)|θ̇₀, with I − J⁺J = V₀V₀ᵀ, V₀ the columns of V past
   // the rank (orthogonal to the rows of J up to the cut σᵢ).
   JointVec z = V.transpose() * (p.H * qdot0);  // the gradient Hθ̇₀ in the basis V
@@ -34,7 +23,7 @@ StepResult NullspaceKe::solve(const Problem& p, JointVec& qdot) {
     qdot.setZero();
     return {Status::diverged, 1};
   }
-  return {rank < c.size() ? Status::degraded : Status::ok, 1};
+  return {pinv.cut() ? Status::degraded : Status::ok, 1};
 }
 
 }  // namespace ikb
