@@ -5,6 +5,7 @@
 #   initial_posture: elbow bent, flange at (0, 0.47, 0.57) m, 4.2 cm from r_d(0) = (0, 0.5, 0.6).
 #   approach: 2 s at constant velocity from there to r_d(0), before t = 0.
 #   dls: lambda = threshold = 0.02 (a common DLS setting; the paper's are not given).
+#   transpose: alpha = 2.25, the best of a scan over 1..20 (Δr 45 mm; 134 mm at alpha = 1).
 name: figure8
 model: ../models/kuka_lwr/scene.xml
 urdf: ../models/kuka_lwr/kuka_lwr.urdf   # for the KDL peers
@@ -33,3 +34,5 @@ solver_params:
   dls:
     lambda: 0.02
     threshold: 0.02
+  transpose:
+    alpha: 2.25        # eq. 4
