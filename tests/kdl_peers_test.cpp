@@ -28,10 +28,9 @@ KdlParams lwr_params() {
 }
 
 // MuJoCo's 6 × 7 Jacobian of the `ee` site (linear rows, then angular), world frame.
-Eigen::Matrix<double, 6, kDof> mujoco_jacobian(const RobotModel& model, RobotData& data, int site) {
+Eigen::Matrix<double, 6, kDof> mujoco_jacobian(RobotData& data, int site) {
   PositionJacobian Jp, Jr;
-  data.site_jacobian(site, Jp);
-  mj_jacSite(model.mj(), data.mj(), nullptr, Jr.data(), site);
+  data.site_jacobian_mujoco(site, Jp, Jr);
   Eigen::Matrix<double, 6, kDof> J;
   J << Jp, Jr;
   return J;
@@ -55,7 +54,7 @@ struct KdlPeersVsMujoco : ::testing::Test {
     p.rdot.resize(m);
     for (int i = 0; i < m; ++i) p.rdot(i) = u(rng);
     data.set_positions(q);
-    p.J = mujoco_jacobian(model, data, ee).topRows(m);
+    p.J = mujoco_jacobian(data, ee).topRows(m);
     return p;
   }
 };
@@ -108,7 +107,7 @@ TEST_F(KdlPeersVsMujoco, KdlPinvAndNsoWithThreeRowsAlsoHoldTheOrientation) {
   for (int trial = 0; trial < 100; ++trial) {
     const JointVec q = test::random_posture(model.limits(), rng);
     const Problem p = problem_at(q, 3);
-    const Eigen::Matrix<double, 6, kDof> J = mujoco_jacobian(model, data, ee);
+    const Eigen::Matrix<double, 6, kDof> J = mujoco_jacobian(data, ee);
     if (sigma_min(J) < 1e-3) continue;
     for (Solver* s : {static_cast<Solver*>(&pinv), static_cast<Solver*>(&nso)}) {
       JointVec qdot;

@@ -155,3 +155,24 @@ TEST(Sim, RotationJacobianMatchesFiniteDifferencesOfTheSiteFrame) {
 
 }  // namespace
 }  // namespace ikb
+
+namespace ikb {
+namespace {
+
+TEST(Sim, AxisAnchorJacobianEqualsMujocosJacSite) {
+  const RobotModel model(kScene);
+  RobotData data(model);
+  const int ee = model.site_id("ee");
+  std::mt19937_64 rng(77);
+  for (int trial = 0; trial < 500; ++trial) {
+    data.set_positions(test::random_posture(model.limits(), rng));
+    PositionJacobian Jp, Jr, Mp, Mr;
+    data.site_jacobian(ee, Jp, Jr);
+    data.site_jacobian_mujoco(ee, Mp, Mr);
+    ASSERT_LT((Jp - Mp).cwiseAbs().maxCoeff(), 1e-14) << trial;
+    ASSERT_LT((Jr - Mr).cwiseAbs().maxCoeff(), 1e-14) << trial;
+  }
+}
+
+}  // namespace
+}  // namespace ikb

@@ -2,11 +2,19 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
 #include "mujoco_compat.hpp"
 
 namespace ikb {
 
 void RobotData::Deleter::operator()(mjData_* d) const { mj_deleteData(d); }
+void RobotData::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+
+const mjModel* RobotData::m() const { return own_model_ ? own_model_.get() : model_.mj(); }
 
 RobotData::RobotData(const RobotModel& model)
     : model_(model), data_(mj_makeData(model.mj())) {
@@ -17,8 +25,8 @@ void RobotData::set_positions(const JointVec& theta) {
   theta_ = theta;
   mjData* d = data_.get();
   for (int i = 0; i < kDof; ++i) d->qpos[i] = theta(i);
-  mj_kinematics(model_.mj(), d);
-  mj_comPos(model_.mj(), d);
+  mj_kinematics(m(), d);
+  com_valid_ = false;  // mj_comPos only when the inertia needs it
 }
 
 Eigen::Vector3d RobotData::site_position(int site) const {
@@ -29,13 +37,37 @@ Eigen::Matrix3d RobotData::site_rotation(int site) const {
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * site);
 }
 
+// eq. 1: ṙ = J(θ) θ̇. For a chain of hinges, column j is aⱼ × (p − oⱼ) (position) and aⱼ
+// (rotation), with aⱼ, oⱼ the world axis and anchor of joint j from mj_kinematics and p the
+// site; 0 for joints that do not move the site. Equal to mj_jacSite (tested) without the
+// mj_comPos it needs, which is half the cost of a control step's kinematics.
 void RobotData::site_jacobian(int site, PositionJacobian& J) {
-  // eq. 1: ṙ = J(θ) θ̇
-  mj_jacSite(model_.mj(), data_.get(), J.data(), nullptr, site);
+  const mjData* d = data_.get();
+  const Eigen::Map<const Eigen::Vector3d> p(d->site_xpos + 3 * site);
+  const auto& moves = model_.joints_moving_site(site);
+  for (int j = 0; j < kDof; ++j) {
+    const Eigen::Map<const Eigen::Vector3d> a(d->xaxis + 3 * j), o(d->xanchor + 3 * j);
+    J.col(j) = moves[static_cast<std::size_t>(j)] ? Eigen::Vector3d(a.cross(p - o)) : Eigen::Vector3d::Zero();
+  }
 }
 
 void RobotData::site_jacobian(int site, PositionJacobian& Jp, PositionJacobian& Jr) {
-  mj_jacSite(model_.mj(), data_.get(), Jp.data(), Jr.data(), site);
+  site_jacobian(site, Jp);
+  const auto& moves = model_.joints_moving_site(site);
+  for (int j = 0; j < kDof; ++j)
+    Jr.col(j) = moves[static_cast<std::size_t>(j)] ? Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(data_->xaxis + 3 * j))
+                                                   : Eigen::Vector3d::Zero();
+}
+
+void RobotData::site_jacobian_mujoco(int site, PositionJacobian& Jp, PositionJacobian& Jr) {
+  ensure_com();
+  mj_jacSite(m(), data_.get(), Jp.data(), Jr.data(), site);
+}
+
+void RobotData::ensure_com() {
+  if (com_valid_) return;
+  mj_comPos(m(), data_.get());
+  com_valid_ = true;
 }
 
 void RobotData::site_bias_acceleration(int site, const JointVec& qdot, Eigen::Vector3d& linear,
@@ -62,9 +94,86 @@ void RobotData::site_bias_acceleration(int site, const JointVec& qdot, Eigen::Ve
 }
 
 void RobotData::inertia(JointMat& M) {
-  mj_crb(model_.mj(), data_.get());
-  compat::full_inertia(model_.mj(), data_.get(), scratch_.data());
+  ensure_com();
+  mj_crb(m(), data_.get());
+  compat::full_inertia(m(), data_.get(), scratch_.data());
   M = scratch_;
+}
+
+void RobotData::gravity_torque(const JointVec& theta, JointVec& tau) {
+  set_positions(theta);
+  ensure_com();  // cinert, cdof
+  mjData* d = data_.get();
+  // mj_rne reads qvel, cvel and cdof_dot: with all three zero its result is the gravity part
+  // of qfrc_bias only (no Coriolis or centrifugal terms)
+  mju_zero(d->qvel, m()->nv);
+  mju_zero(d->cvel, 6 * m()->nbody);
+  mju_zero(d->cdof_dot, 6 * m()->nv);
+  mj_rne(m(), d, 0, tau.data());
+}
+
+void RobotData::set_timestep(double h) {
+  own_model_.reset(mj_copyModel(nullptr, model_.mj()));
+  own_model_->opt.timestep = h;
+}
+
+double RobotData::timestep() const { return m()->opt.timestep; }
+
+void RobotData::reset_state(const JointVec& theta) {
+  mjData* d = data_.get();
+  mj_resetData(m(), d);
+  for (int i = 0; i < kDof; ++i) d->qpos[i] = theta(i);
+  theta_ = theta;
+  mj_forward(m(), d);
+  com_valid_ = true;
+}
+
+bool RobotData::has_joint_servos() const {
+  const mjModel* mm = m();
+  if (mm->nu != kDof) return false;
+  for (int i = 0; i < kDof; ++i) {
+    const mjtNum* bias = mm->actuator_biasprm + mjNBIAS * i;
+    if (mm->actuator_trntype[i] != mjTRN_JOINT || mm->actuator_trnid[2 * i] != i ||
+        mm->actuator_gaintype[i] != mjGAIN_FIXED || mm->actuator_biastype[i] != mjBIAS_AFFINE ||
+        mm->actuator_dyntype[i] != mjDYN_NONE || !(mm->actuator_gainprm[mjNGAIN * i] > 0) ||
+        bias[1] != -mm->actuator_gainprm[mjNGAIN * i] || bias[2] > 0)
+      return false;
+  }
+  return true;
+}
+
+void RobotData::set_servo_targets(const JointVec& theta_ref, const JointVec& qdot_ref) {
+  const mjModel* mm = m();
+  for (int i = 0; i < kDof; ++i) {
+    const mjtNum kp = mm->actuator_gainprm[mjNGAIN * i];
+    // velocity feed-forward through the servo's kv and the joint's own damping c (the friction
+    // compensation of the real drive): force + damping = kp(θ_ref − θ) + (kv + c)(θ̇_ref − θ̇)
+    const mjtNum kv = -mm->actuator_biasprm[mjNBIAS * i + 2] + mm->dof_damping[i];
+    data_->ctrl[i] = theta_ref(i) + (kv / kp) * qdot_ref(i);
+  }
+}
+
+void RobotData::set_applied_forces(const JointVec& tau) {
+  for (int i = 0; i < kDof; ++i) data_->qfrc_applied[i] = tau(i);
+}
+
+void RobotData::step() {
+  mj_step(m(), data_.get());
+  com_valid_ = false;
+}
+
+JointVec RobotData::qpos() const { return Eigen::Map<const JointVec>(data_->qpos); }
+JointVec RobotData::qvel() const { return Eigen::Map<const JointVec>(data_->qvel); }
+
+double RobotData::max_servo_force_ratio() const {
+  const mjModel* mm = m();
+  double ratio = 0;
+  for (int i = 0; i < mm->nu; ++i) {
+    if (!mm->actuator_forcelimited[i]) continue;
+    const double limit = std::max(-mm->actuator_forcerange[2 * i], mm->actuator_forcerange[2 * i + 1]);
+    if (limit > 0) ratio = std::max(ratio, std::abs(data_->actuator_force[i]) / limit);
+  }
+  return ratio;
 }
 
 }  // namespace ikb

@@ -47,6 +47,12 @@ RobotModel::RobotModel(const std::string& mjcf_path) : path_(mjcf_path) {
     if (!(limits_.velocity(j) > 0.0))
       throw InputError(mjcf_path + ": custom/numeric velocity_limit: every entry must be > 0");
   }
+
+  moving_.assign(static_cast<std::size_t>(m->nsite), {});
+  for (int s = 0; s < m->nsite; ++s)
+    for (int b = m->site_bodyid[s]; b > 0; b = m->body_parentid[b])
+      for (int j = 0; j < kDof; ++j)
+        if (m->jnt_bodyid[j] == b) moving_[static_cast<std::size_t>(s)][static_cast<std::size_t>(j)] = true;
 }
 
 std::vector<std::string> RobotModel::site_names() const {

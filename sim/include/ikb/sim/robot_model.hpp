@@ -1,6 +1,7 @@
 #pragma once
 // The immutable robot model: a MuJoCo mjModel loaded from MJCF plus the limits the solvers use.
 // Shared read-only between runs and threads; each run makes its own RobotData.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ class RobotModel {
 
   // Id of a site; throws InputError listing the sites that exist.
   int site_id(const std::string& name) const;
+  // For each joint: does it move the site (is it on the chain from the world to the site)?
+  const std::array<bool, kDof>& joints_moving_site(int site) const {
+    return moving_[static_cast<std::size_t>(site)];
+  }
   std::vector<std::string> site_names() const;
 
  private:
@@ -35,6 +40,7 @@ class RobotModel {
   std::string path_;
   JointLimits limits_;
   std::vector<std::string> joint_names_;
+  std::vector<std::array<bool, kDof>> moving_;  // per site
 };
 
 }  // namespace ikb
