@@ -135,7 +135,9 @@ class KukaLwrModelTest : public ::testing::Test {
 TEST_F(KukaLwrModelTest, SceneLoads) {
   EXPECT_EQ(model_->nq, kDof);
   EXPECT_EQ(model_->nv, kDof);
-  EXPECT_EQ(model_->nu, 0) << "no actuators expected yet";
+  // one joint-position servo per joint (dynamic mode), actuator i on joint i
+  ASSERT_EQ(model_->nu, kDof);
+  for (int i = 0; i < kDof; ++i) EXPECT_EQ(model_->actuator_trnid[2 * i], i) << "actuator " << i;
   EXPECT_GE(mj_name2id(model_.get(), mjOBJ_CAMERA, "overview"), 0);
   EXPECT_DOUBLE_EQ(model_->opt.timestep, 0.001);
   // the site is in link_7

@@ -4,6 +4,7 @@ add_library(ikb_runner
   src/registry.cpp
   src/output.cpp
   src/run.cpp
+  src/run_dynamic.cpp
   src/scenario.cpp
   src/table.cpp)
 add_library(ikb::runner ALIAS ikb_runner)

@@ -22,11 +22,30 @@
   fullinertia = "ixx iyy izz ixy ixz iyz" about the CoM, axes of the body frame.
 
   Geoms: capsules for display only (contype = conaffinity = 0: nothing collides).
-  No actuators (added later).
+  Actuators (dynamic mode only; the kinematic mode never steps the physics): one joint-position
+  servo per joint, as the KUKA in joint-position mode, MuJoCo <general> actuators with
+    force = kp*ctrl - kp*q - kv*qdot,  |force| <= effort limit (176 176 100 100 100 38 38 N m),
+  i.e. MuJoCo's <position kp> plus a velocity term (MuJoCo 2.2.2's <position> has no kv). The
+  runner sets ctrl = q_ref + ((kv + damping)/kp) qdot_ref, so the servo is a PD on
+  (q_ref - q, qdot_ref - qdot) with velocity feed-forward that also cancels the joint damping at
+  the reference velocity (ikb::RobotData::set_servo_targets). Gains: a critically damped servo
+  of bandwidth w = 200 rad/s on a nominal joint inertia I_n (kp = I_n w^2, kv = 2 I_n w), with
+  I_n = (2, 2, 0.5, 0.5, 0.02, 0.01, 0.002) kg m^2, rounded up from the diagonal of M(q) at the
+  figure-eight's initial posture (0.54, 1.58, 0.40, 0.39, 0.011, 0.0058, 0.001):
+    kp = 80000 80000 20000 20000 800 400 80 N m/rad,  kv = 800 800 200 200 8 4 0.8 N m s/rad.
+  Chosen, not the KUKA's values: of the two bandwidths tried, the one that keeps the flange within
+  1 mm of the command at every step of scenarios/figure8_robot.yaml (w = 100 gave 1.35 mm right after the
+  commanded velocity step at t = 0; w = 200 gives 0.67 mm there, 0.01 mm on average, and DLS's
+  servos touch their effort limit for a few ms at that step). integrator="implicit" (implicit in
+  velocity: the kv terms and the joint damping) because joints 1 and 3 are nearly coaxial near
+  this posture, so M(q) has a small eigenvalue and explicit kv/kp at 1 ms oscillate and saturate;
+  the kinematic mode never steps the physics and is unaffected. Gravity compensation (MuJoCo
+  2.2.2 has no gravcomp attribute) is applied by the runner as qfrc_applied = gravity part of qfrc_bias, by mj_rne at zero velocity,
+  before every mj_step (the KUKA compensates gravity internally); it is not force-limited.
 -->
 <mujoco model="kuka_lwr">
   <compiler angle="radian"/>
-  <option timestep="0.001"/>
+  <option timestep="0.001" integrator="implicit"/>
 
   <default>
     <joint type="hinge" axis="0 0 1" limited="true" damping="0.3"/>
@@ -96,6 +115,23 @@
       </body>
     </body>
   </worldbody>
+
+  <actuator>
+    <general name="servo_1" joint="joint_1" gainprm="80000" biastype="affine" biasprm="0 -80000 -800"
+             forcelimited="true" forcerange="-176 176"/>
+    <general name="servo_2" joint="joint_2" gainprm="80000" biastype="affine" biasprm="0 -80000 -800"
+             forcelimited="true" forcerange="-176 176"/>
+    <general name="servo_3" joint="joint_3" gainprm="20000" biastype="affine" biasprm="0 -20000 -200"
+             forcelimited="true" forcerange="-100 100"/>
+    <general name="servo_4" joint="joint_4" gainprm="20000" biastype="affine" biasprm="0 -20000 -200"
+             forcelimited="true" forcerange="-100 100"/>
+    <general name="servo_5" joint="joint_5" gainprm="800" biastype="affine" biasprm="0 -800 -8"
+             forcelimited="true" forcerange="-100 100"/>
+    <general name="servo_6" joint="joint_6" gainprm="400" biastype="affine" biasprm="0 -400 -4"
+             forcelimited="true" forcerange="-38 38"/>
+    <general name="servo_7" joint="joint_7" gainprm="80" biastype="affine" biasprm="0 -80 -0.8"
+             forcelimited="true" forcerange="-38 38"/>
+  </actuator>
 
   <custom>
     <!-- same as the URDF <limit velocity= effort=>, joint_1 .. joint_7:

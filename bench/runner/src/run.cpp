@@ -9,15 +9,42 @@
 #include "ikb/sim/robot_data.hpp"
 #include "ikb/solvers/bounds.hpp"
 #include "ikb/runner/registry.hpp"
+#include "run_common.hpp"
 
 namespace ikb {
-namespace {
+namespace detail {
 
-// |θ̇ᵢ| (rad/s) or |θ̈ᵢ| (rad/s²) above this, or a non-finite value, ends the run as diverged.
-constexpr double kDivergedOutput = 1e6;
+StepCounts step_counts(const Scenario& sc) {
+  StepCounts n;
+  n.approach = std::llround(sc.approach_duration / sc.dt);
+  n.main = std::llround(sc.duration / sc.dt);
+  n.total = n.approach + n.main;
+  return n;
+}
+
+DesiredPath::DesiredPath(const Scenario& sc, const Eigen::Vector3d& r_start, long long n_approach)
+    : trajectory_(sc.trajectory), r_start_(r_start) {
+  const Eigen::Vector3d r_goal = sc.trajectory.position(0.0);
+  t0_ = -static_cast<double>(n_approach) * sc.dt;
+  v_approach_ = n_approach > 0 ? Eigen::Vector3d((r_goal - r_start) / -t0_) : Eigen::Vector3d::Zero();
+}
+
+void DesiredPath::at(double t, Eigen::Vector3d& rd, Eigen::Vector3d& vd, Eigen::Vector3d& ad) const {
+  // constant-velocity approach before t = 0, then eq. 29
+  if (t < 0) {
+    rd = r_start_ + (t - t0_) * v_approach_;
+    vd = v_approach_;
+    ad.setZero();
+  } else {
+    rd = trajectory_.position(t);
+    vd = trajectory_.velocity(t);
+    ad = trajectory_.acceleration(t);
+  }
+}
 
 Summary summarise(const Scenario& sc, const std::string& solver, const RobotModel& model,
-                  const std::vector<TraceRow>& trace, std::vector<std::int64_t>& times) {
+                  const std::vector<TraceRow>& trace, std::vector<std::int64_t>& times, Status worst,
+                  const std::array<long long, kStatusCount>& counts) {
   Summary s;
   s.solver = solver;
   s.scenario = sc.name;
@@ -58,10 +85,14 @@ Summary summarise(const Scenario& sc, const std::string& solver, const RobotMode
     s.solve_time_ns_p99 = static_cast<double>(*p99);
   }
   s.completed_s = trace.empty() ? 0.0 : trace.back().t + sc.dt;
+  s.status = std::string(to_string(worst));
+  s.status_counts = counts;
   return s;
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::kDivergedOutput;
 
 RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::string& solver_name,
                         const StepHook& hook) {
@@ -72,9 +103,9 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   const bool accel = sc.level == Level::acceleration;
   const int m = pose ? 6 : 3;
 
-  const long long n_approach = std::llround(sc.approach_duration / sc.dt);
-  const long long n_main = std::llround(sc.duration / sc.dt);
-  const long long n_total = n_approach + n_main;
+  const detail::StepCounts n = detail::step_counts(sc);
+  const long long n_approach = n.approach;
+  const long long n_total = n.total;
 
   RunResult result;
   result.trace.resize(static_cast<std::size_t>(n_total));
@@ -97,10 +128,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   data.set_positions(theta);
   const Eigen::Vector3d r_start = data.site_position(site);
   const Eigen::Matrix3d R_desired = data.site_rotation(site);  // pose task: hold the start orientation
-  const Eigen::Vector3d r_goal = sc.trajectory.position(0.0);
-  const double t0 = -static_cast<double>(n_approach) * sc.dt;
-  const Eigen::Vector3d v_approach =
-      n_approach > 0 ? Eigen::Vector3d((r_goal - r_start) / -t0) : Eigen::Vector3d::Zero();
+  const detail::DesiredPath path(sc, r_start, n_approach);
 
   std::array<long long, kStatusCount> counts{};
   Status worst = Status::ok;
@@ -117,16 +145,8 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     if (pose) p.J.bottomRows<3>() = Jr;
     if (sc.h_mode == HMode::mass && !accel) p.H = M;  // true kinetic energy ½θ̇ᵀM(θ)θ̇
 
-    // desired point: constant-velocity approach before t = 0, then eq. 29
-    Eigen::Vector3d rd, vd, ad = Eigen::Vector3d::Zero();
-    if (t < 0) {
-      rd = r_start + (t - t0) * v_approach;
-      vd = v_approach;
-    } else {
-      rd = sc.trajectory.position(t);
-      vd = sc.trajectory.velocity(t);
-      ad = sc.trajectory.acceleration(t);
-    }
+    Eigen::Vector3d rd, vd, ad;
+    path.at(t, rd, vd, ad);  // approach, then eq. 29
     const Eigen::AngleAxisd rot_err(R_desired * R.transpose());
     const Eigen::Vector3d e_rot = rot_err.angle() * rot_err.axis();  // rotation vector, world
 
@@ -180,10 +200,14 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   }
   result.trace.resize(static_cast<std::size_t>(rows));
   times.resize(static_cast<std::size_t>(rows));
-  result.summary = summarise(sc, solver_name, model, result.trace, times);
-  result.summary.status = std::string(to_string(worst));
-  result.summary.status_counts = counts;
+  result.summary = detail::summarise(sc, solver_name, model, result.trace, times, worst, counts);
   return result;
+}
+
+RunResult run(const Scenario& sc, const RobotModel& model, const std::string& solver,
+              const StepHook& hook) {
+  return sc.mode == Mode::dynamic ? run_dynamic(sc, model, solver, hook)
+                                  : run_kinematic(sc, model, solver, hook);
 }
 
 }  // namespace ikb

@@ -140,6 +140,15 @@ void Scenario::validate() const {
       if (!solver_info(s).takes_bounds)
         fail(*this, "level", "acceleration-level runs need a solver that takes the bounds of eq. 26 (" +
                                  bounded_solver_names() + "); '" + s + "' does not");
+  if (!std::isfinite(dynamic.noise_std) || dynamic.noise_std < 0)
+    fail(*this, "dynamic.noise_std", "must be a finite number >= 0 (rad)");
+  if (dynamic.delay_steps < 0 || dynamic.delay_steps > 10000)
+    fail(*this, "dynamic.delay_steps", "must be an integer in [0, 10000]");
+  if (dynamic.substeps < 1 || dynamic.substeps > 1000)
+    fail(*this, "dynamic.substeps", "must be an integer in [1, 1000]");
+  if (mode == Mode::dynamic && level == Level::acceleration)
+    fail(*this, "mode", "the dynamic mode supports level: velocity only (the servos track the "
+                        "integrated joint positions); level: acceleration is kinematic only");
   solver_options.validate(file + ": solver_params.");
 }
 
@@ -204,6 +213,23 @@ Scenario load_scenario(const std::string& path) {
     a.vector("limit", acc.limit, positive, "finite accelerations > 0 in rad/s^2");
     a.finish();
   }
+  std::string mode = "kinematic";
+  f.string("mode", mode, {"kinematic", "dynamic"});
+  s.mode = mode == "dynamic" ? Mode::dynamic : Mode::kinematic;
+  if (f.has("dynamic")) {
+    YamlFields d(f.child("dynamic"), path, "dynamic.");
+    d.number("noise_std", s.dynamic.noise_std, non_negative, "a finite number >= 0 (rad)");
+    long long delay = s.dynamic.delay_steps, substeps = s.dynamic.substeps;
+    d.integer("delay_steps", delay, 0, 10000);
+    d.integer("substeps", substeps, 1, 1000);
+    s.dynamic.delay_steps = static_cast<int>(delay);
+    s.dynamic.substeps = static_cast<int>(substeps);
+    d.finish();
+  }
+  if (s.mode == Mode::dynamic && s.level == Level::acceleration)
+    f.fail(f.child("mode"), "mode",
+           "the dynamic mode supports level: velocity only (the servos track the integrated joint "
+           "positions); level: acceleration is kinematic only");
   f.string_list("solvers", s.solvers);
   for (const auto& name : s.solvers)
     if (!is_solver(name))

@@ -1,7 +1,9 @@
 #pragma once
-// One run of one solver on one scenario in kinematic mode (eq. 32): at the velocity level with
+// One run of one solver on one scenario, in kinematic mode (eq. 32): at the velocity level with
 // the tracking law of eq. 30, or at the acceleration level (eqs. 20-26) with PD tracking,
-// integrated twice; position or pose task; the approach phase before t = 0. Everything the loop touches is allocated before
+// integrated twice; position or pose task; the approach phase before t = 0. Or in dynamic mode
+// (run_dynamic, the paper's section 5): MuJoCo physics and joint-position servos follow the
+// commanded θ, the solver sees the measured θ. Everything the loop touches is allocated before
 // it starts.
 #include <array>
 #include <cstdint>
@@ -17,6 +19,10 @@ namespace ikb {
 
 // One row of trace.csv (DESIGN.md): the state θ the solver saw at time t and the θ̇ it returned
 // (at the acceleration level: θ̇ + Δt θ̈), so that θ of the next row is θ + Δt θ̇.
+// In dynamic mode q is the measured θ (the physics state at t, without the measurement noise
+// the solver was given), dq the solver's θ̇, x = FK(q), err = ‖x − x_d‖: the robot's real error.
+// There θ of the next row is the servos' response to θ_cmd + Δt θ̇, so θ_{i+1} = θ_i + Δt θ̇_i
+// holds only approximately (to the servo tracking error, see DynamicStats).
 struct TraceRow {
   double t;
   JointVec q, dq;
@@ -43,9 +49,21 @@ struct Summary {
   double completed_s = 0;              // t of the last row + dt (== duration unless diverged)
 };
 
+// Dynamic mode only: how closely the servos followed the commands they were given. At each
+// control step, θ_cmd is the (delayed) command sent at the previous step and θ the measured
+// position one control period later, when the servo should have reached it.
+struct DynamicStats {
+  double max_joint_error_rad = 0;   // max over steps and joints of |θ − θ_cmd|
+  double max_flange_error_m = 0;    // max over steps of ‖FK(θ) − FK(θ_cmd)‖
+  double max_flange_error_t = 0;    // t (s) of the step where it happened
+  double mean_flange_error_m = 0;   // its mean over the steps
+  double max_actuator_force_ratio = 0;  // max |servo force| / its force limit (1 = saturated)
+};
+
 struct RunResult {
   std::vector<TraceRow> trace;
   Summary summary;
+  DynamicStats dynamic;  // zeros in kinematic mode
 };
 
 // What a step hook sees, just before the solver is called.
@@ -61,5 +79,23 @@ using StepHook = std::function<void(const StepView&)>;
 // `hook`, if set, is called at every control step (e.g. to record the problems for benchmarks).
 RunResult run_kinematic(const Scenario& scenario, const RobotModel& model, const std::string& solver,
                         const StepHook& hook = {});
+
+// Dynamic mode (`mode: dynamic`, bench/runner/src/run_dynamic.cpp). Each control step:
+//   θ_m = measured θ (physics), θ_s = θ_m + n, n ~ N(0, noise_std²) per joint from
+//   std::mt19937_64 seeded with the scenario's `seed` (bit-identical output for the same
+//   scenario on the same build); the solver gets J, r, ξ± at θ_s and the tracking law eq. 30;
+//   θ_cmd ← θ_cmd + Δt θ̇ (eq. 32, from θ_cmd(0) = initial posture; clamped for solvers that
+//   clamp); (θ_cmd, θ̇) go to the servos `delay_steps` control steps later (until then they hold
+//   the initial posture); then `substeps` mj_step of Δt/substeps each, with the scene's servos,
+//   joint damping and gravity, and gravity compensation qfrc_applied = τ_g(θ) recomputed before
+//   every mj_step (the KUKA compensates gravity internally; MuJoCo 2.2.2 has no gravcomp).
+// Velocity level only (acceleration level: InputError). Throws InputError if the model has no
+// joint servos (one affine actuator per joint, as in models/kuka_lwr/scene.xml).
+RunResult run_dynamic(const Scenario& scenario, const RobotModel& model, const std::string& solver,
+                      const StepHook& hook = {});
+
+// run_kinematic or run_dynamic, by scenario.mode.
+RunResult run(const Scenario& scenario, const RobotModel& model, const std::string& solver,
+              const StepHook& hook = {});
 
 }  // namespace ikb

@@ -15,6 +15,16 @@ namespace ikb {
 enum class Task { position, pose };          // m = 3, or m = 6 (orientation as a rotation vector)
 enum class Level { velocity, acceleration };  // eqs. 5-9, or eqs. 20-26
 enum class HMode { diagonal, mass };          // H of eq. 5: a fixed diagonal, or M(θ) each step
+enum class Mode { kinematic, dynamic };       // eq. 32 integration, or MuJoCo physics + servos
+
+// `dynamic:` (the paper's section 5, the real robot): MuJoCo physics with gravity, the scene's
+// joint damping, gravity compensation and the scene's joint-position servos. Read in either
+// mode; used only with `mode: dynamic`.
+struct DynamicSettings {
+  double noise_std = 0.0;  // rad: seeded Gaussian noise on the measured θ the solver sees
+  int delay_steps = 0;     // control steps between the solver's command and the servos
+  int substeps = 1;        // mj_step calls per control step; physics timestep = Δt / substeps
+};
 
 // Section 3 of the paper (eqs. 20-26): PD tracking and the acceleration bounds of eq. 26.
 struct AccelerationSettings {
@@ -43,9 +53,11 @@ struct Scenario {
   Task task = Task::position;
   Level level = Level::velocity;
   AccelerationSettings acceleration;
+  Mode mode = Mode::kinematic;
+  DynamicSettings dynamic;
   std::vector<std::string> solvers{"qp-pdnn", "dls"};
   SolverOptions solver_options;
-  std::uint64_t seed = 1;        // for the seeded parts of later modes
+  std::uint64_t seed = 1;        // seeds the dynamic mode's measurement noise
 
   // Throws InputError naming `file`, the field and what is allowed.
   void validate() const;

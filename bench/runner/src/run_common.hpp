@@ -1,0 +1,43 @@
+#pragma once
+// What run_kinematic (run.cpp) and run_dynamic (run_dynamic.cpp) share: the desired point
+// (approach, then eq. 29), the step counts, the divergence test and the summary. Private to the
+// runner.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ikb/runner/run.hpp"
+
+namespace ikb::detail {
+
+// |θ̇ᵢ| (rad/s) or |θ̈ᵢ| (rad/s²) above this, or a non-finite value, ends the run as diverged.
+constexpr double kDivergedOutput = 1e6;
+
+struct StepCounts {
+  long long approach = 0, main = 0, total = 0;
+};
+StepCounts step_counts(const Scenario& sc);
+
+// r_d, ṙ_d, r̈_d at t: a constant-velocity approach from r_start (where the flange is at
+// θ(0)) to r_d(0) over t ∈ [t0, 0), then the figure-eight of eq. 29.
+class DesiredPath {
+ public:
+  DesiredPath(const Scenario& sc, const Eigen::Vector3d& r_start, long long n_approach);
+  void at(double t, Eigen::Vector3d& rd, Eigen::Vector3d& vd, Eigen::Vector3d& ad) const;
+  double t0() const { return t0_; }
+
+ private:
+  const FigureEight& trajectory_;
+  Eigen::Vector3d r_start_, v_approach_;
+  double t0_;
+};
+
+// Δr (eq. 31), peak error, kinetic energies, limit margins and violations, solve-time mean
+// and p99 (reorders `times`), completed_s; then status and status_counts.
+Summary summarise(const Scenario& sc, const std::string& solver, const RobotModel& model,
+                  const std::vector<TraceRow>& trace, std::vector<std::int64_t>& times, Status worst,
+                  const std::array<long long, kStatusCount>& counts);
+
+}  // namespace ikb::detail
