@@ -2,11 +2,14 @@
 // model) print one message naming the file and field and exit with status 2.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "ikb/error.hpp"
+#include "ikb/render/render.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/scenario.hpp"
@@ -37,7 +40,7 @@ int run_command(const RunOptions& o) {
       o.out.empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(o.out);
 
   std::vector<ikb::RunResult> runs;
-  for (const auto& name : sc.solvers) runs.push_back(ikb::run_kinematic(sc, model, name));
+  for (const auto& name : sc.solvers) runs.push_back(ikb::run(sc, model, name));
   std::vector<ikb::Summary> rows;
   for (const auto& r : runs) {
     ikb::write_run(out, r);
@@ -46,6 +49,36 @@ int run_command(const RunOptions& o) {
   std::printf("scenario %s (%s): k = %g 1/s, T = %g s, dt = %g s -> %s/\n", sc.name.c_str(),
               sc.file.c_str(), sc.trajectory.k, sc.duration, sc.dt, out.string().c_str());
   std::fputs(ikb::comparison_table(rows).c_str(), stdout);
+  return 0;
+}
+
+struct RenderCliOptions {
+  std::string scenario, solver, out;
+  ikb::render::RenderOptions render;
+};
+
+// Runs the scenario (cut to its first figure-eight period) with one solver and renders it.
+int render_command(const RenderCliOptions& o) {
+  if (!ikb::is_solver(o.solver))
+    throw ikb::InputError("--solver: unknown solver '" + o.solver + "'; valid: " + ikb::solver_names());
+  ikb::render::validate(o.render);
+  if (o.render.video && ikb::render::find_ffmpeg().empty())
+    throw ikb::InputError("render: ffmpeg not found on PATH (apt-get install ffmpeg), or pass --no-video");
+  ikb::Scenario sc = ikb::load_scenario(o.scenario);
+  sc.solvers = {o.solver};
+  sc.duration = std::min(sc.duration, std::acos(-1.0) / sc.trajectory.k);  // the first period
+  sc.validate();
+  const ikb::RobotModel model(sc.model);
+  model.site_id(sc.site);
+  const auto start = std::chrono::steady_clock::now();
+  const ikb::RunResult run = ikb::run_kinematic(sc, model, o.solver);
+  const auto r = ikb::render::render_run(sc, model, run, o.solver, o.out, o.render);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("render %s with %s: %d frames of %dx%d, t = 0..%.3g s at %.3gx speed (%g fps) -> %s/ "
+              "(frames/, still.png%s) in %.1f s\n",
+              sc.name.c_str(), o.solver.c_str(), r.frames, o.render.width, o.render.height, r.simulated_s,
+              r.speedup, o.render.fps, o.out.c_str(),
+              r.video.empty() ? "" : (", " + r.video.filename().string()).c_str(), wall);
   return 0;
 }
 
@@ -72,6 +105,24 @@ int main(int argc, char** argv) {
                       "See `ikbench list`");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scenario name>)");
 
+  RenderCliOptions render;
+  auto* render_cmd = app.add_subcommand(
+      "render", "Run a scenario's first figure-eight period (pi/k s) with one solver and render it "
+                "off-screen (OSMesa): DIR/frames/frame_00000.png..., DIR/still.png and DIR/<solver>.mp4");
+  render_cmd->add_option("scenario", render.scenario, "Scenario YAML file (e.g. scenarios/figure8.yaml)")
+      ->required();
+  render_cmd->add_option("--solver", render.solver, "Solver to run (see `ikbench list`)")->required();
+  render_cmd->add_option("--out", render.out, "Output folder")->required();
+  render_cmd->add_option("--width", render.render.width, "Image width, pixels")->capture_default_str();
+  render_cmd->add_option("--height", render.render.height, "Image height, pixels")->capture_default_str();
+  render_cmd->add_option("--fps", render.render.fps, "Video frame rate, frames per second")
+      ->capture_default_str();
+  render_cmd->add_option("--every-s", render.render.every_s,
+                         "Simulated seconds between frames (default 1/15: at 30 fps the video plays "
+                         "at 2x speed, about 3.9 s for the paper's k = 0.4)");
+  render_cmd->add_flag("--no-video", [&render](std::int64_t) { render.render.video = false; },
+                       "Write only the PNG frames and the still (no ffmpeg needed)");
+
   auto* list_cmd = app.add_subcommand("list", "List the solvers with a one-line description");
 
   try {
@@ -82,6 +133,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*list_cmd) return list_command();
+    if (*render_cmd) return render_command(render);
   } catch (const ikb::InputError& e) {
     std::fprintf(stderr, "ikbench: error: %s\n", e.what());
     return 2;
