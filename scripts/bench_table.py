@@ -67,7 +67,15 @@ def main():
     pdnn = rows.get("BM_PdnnEulerIteration")
     if pdnn:
         verdict = "<=" if pdnn[0] <= 50.0 else ">"
-        print(f"qp-pdnn Euler iteration: {pdnn[0]:.1f} ns {verdict} 50 ns")
+        print(f"qp-pdnn solve() with one Euler iteration: {pdnn[0]:.1f} ns {verdict} 50 ns")
+    loop = rows.get("BM_PdnnEulerIterationInLoop")
+    if loop and "s_per_iteration" in loop[2]:
+        per = loop[2]["s_per_iteration"] * 1e9
+        verdict = "<=" if per <= 50.0 else ">"
+        print(f"qp-pdnn Euler iteration inside a 100-step solve(): {per:.1f} ns {verdict} 50 ns")
+    full, kdl = rows.get("BM_FullControlStep/qp-exact"), rows.get("BM_KdlWdlsCartToJnt")
+    if full and kdl:
+        print(f"full control step with qp-exact / KDL wdls CartToJnt: {full[0] / kdl[0]:.2f} (target <= 0.5)")
 
 
 if __name__ == "__main__":

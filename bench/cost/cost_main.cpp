@@ -1,0 +1,165 @@
+// ikb_cost — the workload of the deterministic cost gate (issue 5, scripts/cost_gate.py).
+//
+//   ikb_cost [--steps N] [--reps R] [--scenario FILE] CASE     CASE = SOLVER | full:SOLVER
+//   ikb_cost --info
+//
+// Loads the scenario (default scenarios/figure8.yaml), records N (default 2000) consecutive
+// figure-eight control steps with dls (bench/micro/problem_recorder.hpp), then — and only then —
+// starts callgrind's instrumentation and replays the sequence R times (default 1):
+//   SOLVER       solver.solve() alone on each recorded Problem (as BM_SolverStep)
+//   full:SOLVER  kinematics + Jacobian + ṙ of eq. 30 + ξ± of eq. 10 + solve (as BM_FullControlStep)
+// The solver is reset() once before the first replay and carries its state over the wraps.
+// Before the measured region one step of a separate solver instance is run (lazy symbol binding,
+// first-touch work), so the count is the steps alone. Run it under
+//   valgrind --tool=callgrind --instr-atstart=no ikb_cost CASE
+// Without valgrind the client requests do nothing. Prints one JSON line on stdout:
+//   {"case", "steps" (= N·R), "non_ok", "checksum"} — checksum Σ|θ̇| shows the work was done.
+// --info prints the compiler version, build type and flags the counts depend on.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#if defined(IKB_HAVE_CALLGRIND)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
+
+#include "ikb/runner/registry.hpp"
+#include "ikb/runner/scenario.hpp"
+#include "ikb/sim/robot_data.hpp"
+#include "ikb/solvers/bounds.hpp"
+#include "problem_recorder.hpp"
+
+#ifndef IKB_SOURCE_DIR
+#error "IKB_SOURCE_DIR must be defined by the build"
+#endif
+#ifndef IKB_BUILD_TYPE
+#define IKB_BUILD_TYPE "unknown"
+#endif
+#ifndef IKB_CXX_FLAGS
+#define IKB_CXX_FLAGS ""
+#endif
+
+namespace {
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+int usage() {
+  std::cerr << "usage: ikb_cost [--steps N] [--reps R] [--scenario FILE] SOLVER|full:SOLVER\n"
+               "       ikb_cost --info\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int steps = 2000, reps = 1;
+  std::string scenario_path = IKB_SOURCE_DIR "/scenarios/figure8.yaml", which;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--info") {
+#if defined(__clang__)
+      const char* compiler = "clang";
+#elif defined(__GNUC__)
+      const char* compiler = "gcc";
+#else
+      const char* compiler = "unknown";
+#endif
+      std::printf("{\"compiler\": \"%s %s\", \"build_type\": \"%s\", \"flags\": \"%s\", \"callgrind\": %s}\n",
+                  compiler, json_escape(__VERSION__).c_str(), IKB_BUILD_TYPE,
+                  json_escape(IKB_CXX_FLAGS).c_str(),
+#if defined(IKB_HAVE_CALLGRIND)
+                  "true"
+#else
+                  "false"
+#endif
+      );
+      return 0;
+    } else if ((arg == "--steps" || arg == "--reps" || arg == "--scenario") && a + 1 < argc) {
+      const std::string v = argv[++a];
+      if (arg == "--scenario") {
+        scenario_path = v;
+      } else {
+        char* end = nullptr;
+        const long n = std::strtol(v.c_str(), &end, 10);
+        if (*end != '\0' || n < 1 || n > 10000000) return usage();
+        (arg == "--steps" ? steps : reps) = static_cast<int>(n);
+      }
+    } else if (!arg.empty() && arg[0] != '-' && which.empty()) {
+      which = arg;
+    } else {
+      return usage();
+    }
+  }
+  if (which.empty()) return usage();
+  const bool full = which.rfind("full:", 0) == 0;
+  const std::string name = full ? which.substr(5) : which;
+
+  try {
+    using namespace ikb;
+    const Scenario sc = load_scenario(scenario_path);
+    const RobotModel model(sc.model);
+    const int site = model.site_id(sc.site);
+    const auto rec = micro::record_figure_eight(sc, model, steps);
+
+    auto solver = make_solver(name, sc.solver_options);
+    RobotData data(model);
+    Problem p = rec[0].problem;  // H, Δt, limits, sizes (full step)
+    PositionJacobian J;
+    JointVec qdot = JointVec::Zero();
+    long long non_ok = 0;
+    double checksum = 0;
+
+    auto full_step = [&](Solver& s, const micro::RecordedStep& r) {
+      const JointVec& theta = r.problem.theta;
+      data.set_positions(theta);
+      const Eigen::Vector3d x = data.site_position(site);
+      const Eigen::Vector3d rd = sc.trajectory.position(r.t);  // eq. 29
+      const Eigen::Vector3d vd = sc.trajectory.velocity(r.t);
+      data.site_jacobian(site, J);
+      p.J = J;
+      p.theta = theta;
+      p.rdot = vd + sc.tracking_gain * (rd - x);                          // eq. 30
+      velocity_bounds(theta, model.limits(), sc.mu_p, p.lower, p.upper);  // eq. 10
+      return s.solve(p, qdot);
+    };
+
+    {  // warm-up on a separate instance: binds symbols, touches memory; not measured
+      auto warm = make_solver(name, sc.solver_options);
+      warm->reset();
+      if (full) full_step(*warm, rec[0]);
+      else warm->solve(rec[0].problem, qdot);
+    }
+    solver->reset();
+    qdot.setZero();
+
+    CALLGRIND_START_INSTRUMENTATION;
+    for (int rep = 0; rep < reps; ++rep) {
+      for (const auto& r : rec) {
+        const StepResult res = full ? full_step(*solver, r) : solver->solve(r.problem, qdot);
+        non_ok += res.status != Status::ok;
+        checksum += qdot.cwiseAbs().sum();
+      }
+    }
+    CALLGRIND_STOP_INSTRUMENTATION;
+
+    std::printf("{\"case\": \"%s\", \"steps\": %lld, \"non_ok\": %lld, \"checksum\": %.17g}\n",
+                json_escape(which).c_str(), static_cast<long long>(steps) * reps, non_ok, checksum);
+    return std::isfinite(checksum) ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "ikb_cost: " << e.what() << "\n";
+    return 2;
+  }
+}
