@@ -15,13 +15,15 @@ add_executable(ikb_tests
   sim_test.cpp
   scenario_test.cpp
   end_to_end_test.cpp
+  dynamic_test.cpp
   figure_eight_test.cpp
   cli_test.cpp
+  render_test.cpp
   model_test.cpp
   kdl_peers_test.cpp)
 target_include_directories(ikb_tests SYSTEM PRIVATE
   ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ikb_tests PRIVATE ikb::runner ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco
+target_link_libraries(ikb_tests PRIVATE ikb::runner ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco
   ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} GTest::gtest_main ikb::options)
 target_compile_definitions(ikb_tests PRIVATE
   IKB_SOURCE_DIR="${IKB_SOURCE_DIR}"
@@ -29,3 +31,21 @@ target_compile_definitions(ikb_tests PRIVATE
   IKB_CLI="$<TARGET_FILE:ikbench>")
 add_dependencies(ikb_tests ikbench)
 gtest_discover_tests(ikb_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Regression gates (issue 5; README "Regression gates"), run by the default ctest too.
+# perf: callgrind instruction counts per control step vs bench/baselines/cost.json (+3 % fails);
+# exit 77 (skipped) when valgrind is missing or the compiler/build type differs from the baseline's.
+# accuracy: summaries of the canonical scenarios vs bench/baselines/accuracy.json.
+# Only in Release builds: the baselines are recorded with the release preset.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  if(TARGET ikb_cost)
+    add_test(NAME perf.cost_gate COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/scripts/cost_gate.py
+      --build-dir ${CMAKE_BINARY_DIR} --ikbench $<TARGET_FILE:ikbench> --jobs 2)
+    set_tests_properties(perf.cost_gate PROPERTIES LABELS perf TIMEOUT 900 SKIP_RETURN_CODE 77
+      PROCESSORS 2)
+  endif()
+  add_test(NAME accuracy.golden_summaries COMMAND /usr/bin/python3
+    ${IKB_SOURCE_DIR}/scripts/accuracy_gate.py --build-dir ${CMAKE_BINARY_DIR}
+    --ikbench $<TARGET_FILE:ikbench> --jobs 2)
+  set_tests_properties(accuracy.golden_summaries PROPERTIES LABELS accuracy TIMEOUT 600 PROCESSORS 2)
+endif()
