@@ -183,16 +183,8 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     // θ̇ of this row: the solver's output, or at the acceleration level θ̇ + Δt θ̈ (semi-implicit
     // Euler, so that θ of the next row is θ + Δt θ̇ as at the velocity level)
     qdot = accel ? JointVec(qdot + sc.dt * out) : out;
-    TraceRow& row = result.trace[static_cast<std::size_t>(rows++)];
-    row.t = t;
-    row.q = theta;
-    row.dq = qdot;
-    row.x = r;
-    row.xd = rd;
-    row.err = (r - rd).norm();
-    row.ke = 0.5 * qdot.dot((sc.h_mode == HMode::mass ? M : H_fixed) * qdot);
-    row.ke_true = 0.5 * qdot.dot(M * qdot);
-    row.err_rot = rot_err.angle();
+    detail::fill_row(result.trace[static_cast<std::size_t>(rows++)], t, theta, qdot, r, rd,
+                     sc.h_mode == HMode::mass ? M : H_fixed, M, rot_err.angle());
 
     theta += sc.dt * qdot;  // eq. 32
     if (solver->clamps_at_limits())

@@ -34,6 +34,22 @@ class DesiredPath {
   double t0_;
 };
 
+// One trace row: θ and θ̇ of the step, the flange at θ and the desired point, ‖r − r_d‖,
+// ½θ̇ᵀHθ̇ with the scenario's H (H_ke), ½θ̇ᵀM(θ)θ̇, and the orientation error angle.
+inline void fill_row(TraceRow& row, double t, const JointVec& theta, const JointVec& qdot,
+                     const Eigen::Vector3d& x, const Eigen::Vector3d& xd, const JointMat& H_ke,
+                     const JointMat& M, double err_rot) {
+  row.t = t;
+  row.q = theta;
+  row.dq = qdot;
+  row.x = x;
+  row.xd = xd;
+  row.err = (x - xd).norm();
+  row.ke = 0.5 * qdot.dot(H_ke * qdot);
+  row.ke_true = 0.5 * qdot.dot(M * qdot);
+  row.err_rot = err_rot;
+}
+
 // Δr (eq. 31), peak error, kinetic energies, limit margins and violations, solve-time mean
 // and p99 (reorders `times`), completed_s; then status and status_counts.
 Summary summarise(const Scenario& sc, const std::string& solver, const RobotModel& model,

@@ -138,16 +138,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
         std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
 
     const Eigen::AngleAxisd rot_err(R_desired * R.transpose());
-    TraceRow& row = result.trace[static_cast<std::size_t>(rows++)];
-    row.t = t;
-    row.q = theta;
-    row.dq = out;
-    row.x = x;
-    row.xd = rd;
-    row.err = (x - rd).norm();
-    row.ke = 0.5 * out.dot((sc.h_mode == HMode::mass ? M : H_fixed) * out);
-    row.ke_true = 0.5 * out.dot(M * out);
-    row.err_rot = rot_err.angle();
+    detail::fill_row(result.trace[static_cast<std::size_t>(rows++)], t, theta, out, x, rd,
+                     sc.h_mode == HMode::mass ? M : H_fixed, M, rot_err.angle());
 
     theta_cmd += sc.dt * out;  // eq. 32, on the command
     if (solver->clamps_at_limits())
