@@ -1,6 +1,8 @@
 // The ikbench binary: exit codes, one-line messages, and no partial output on bad input.
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -12,20 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result ikbench(const std::string& args) {
-  const std::string cmd = std::string(IKB_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using ikb::test::ikbench;
+using Result = ikb::test::CliResult;
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("ikb_cli_test_" + name);

@@ -2,6 +2,8 @@
 // `ikbench render` writes frames and a still, and refuses bad input with one line and no files.
 #include <gtest/gtest.h>
 
+#include "cli_runner.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -48,20 +50,8 @@ TEST(Render, OneFrameOfTheLwrIsNotBlankAndShowsTheRobot) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result ikbench(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(IKB_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using ikb::test::ikbench;
+using Result = ikb::test::CliResult;
 
 fs::path tiny_scenario(const fs::path& dir) {
   std::ifstream in(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
