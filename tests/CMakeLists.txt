@@ -49,3 +49,7 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
     --ikbench $<TARGET_FILE:ikbench> --jobs 2)
   set_tests_properties(accuracy.golden_summaries PROPERTIES LABELS accuracy TIMEOUT 600 PROCESSORS 2)
 endif()
+
+# The plotting script of the report (Debian's /usr/bin/python3 with matplotlib).
+add_test(NAME report.plot_figures COMMAND bash ${IKB_SOURCE_DIR}/tests/plot_figures_test.sh $<TARGET_FILE:ikbench>)
+set_tests_properties(report.plot_figures PROPERTIES LABELS report TIMEOUT 300)

@@ -1,0 +1,363 @@
+#!/usr/bin/python3
+"""Figures 4-7 and 9 of the paper from `ikbench run` output folders.
+
+    plot_figures.py --kinematic DIR [--dynamic DIR2] --out FIGDIR
+                    [--limits-deg 170,120,170,120,170,120,170]
+                    [--qp-solver qp-pdnn] [--dls-solver dls]
+
+DIR and DIR2 are run folders (DIR/<solver>/trace.csv and summary.json, README "Output").
+Writes FIGDIR/fig{4,5,6,7,9}_*.{png,svg} and FIGDIR/figures.json (each file and the traces it
+was drawn from). Every file is written under a temporary name and renamed. Bad input (missing
+folder or file, wrong header, non-numeric data) prints one line naming the file on stderr and
+exits with status 2 before any figure is written.
+
+Runs with Debian's python3 (numpy, matplotlib 3.6), not the pyenv one.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+REQUIRED_COLUMNS = (["t"] + ["q%d" % i for i in range(1, 8)] + ["dq%d" % i for i in range(1, 8)]
+                    + ["x", "y", "z", "xd", "yd", "zd", "err", "ke"])
+
+# One colour per solver, shared by every figure (and by the report). "robot" runs (dynamic
+# mode) use their solver's colour with a dashed line.
+SOLVER_COLORS = {
+    "qp-pdnn": "#d62728",       # red
+    "qp-exact": "#ff7f0e",      # orange
+    "dls": "#1f77b4",           # blue
+    "pinv": "#17becf",          # cyan
+    "transpose": "#8c564b",     # brown
+    "rtk": "#9467bd",           # purple
+    "nullspace-ke": "#2ca02c",  # green
+    "kdl-pinv": "#e377c2",      # pink
+    "kdl-wdls": "#7f7f7f",      # grey
+    "kdl-nso": "#bcbd22",       # olive
+}
+DESIRED_COLOR = "#000000"
+ROBOT_STYLE = "--"
+MAX_POINTS = 6000   # per plotted line (SVG size); 62 000-row traces are strided
+
+
+class InputError(Exception):
+    pass
+
+
+def color_of(solver):
+    return SOLVER_COLORS.get(solver, "#444444")
+
+
+def label_of(solver, robot=False):
+    names = {"qp-pdnn": "QP (qp-pdnn)", "qp-exact": "QP (qp-exact)", "dls": "DLS (dls)",
+             "rtk": "DLS (rtk)"}
+    name = names.get(solver, solver)
+    return name + (" robot (dynamic)" if robot else " kinematic")
+
+
+def load_run(run_dir, solver):
+    """Returns dict with columns (numpy arrays), summary and the trace path."""
+    import numpy as np
+    if not os.path.isdir(run_dir):
+        raise InputError("%s: no such run folder" % run_dir)
+    sdir = os.path.join(run_dir, solver)
+    trace = os.path.join(sdir, "trace.csv")
+    summary_path = os.path.join(sdir, "summary.json")
+    if not os.path.isfile(trace):
+        raise InputError("%s: missing (run `ikbench run ... --solver %s --out %s`)"
+                         % (trace, solver, run_dir))
+    try:
+        with open(trace, "r", encoding="utf-8") as f:
+            header = f.readline().strip().split(",")
+    except OSError as e:
+        raise InputError("%s: cannot read: %s" % (trace, e.strerror))
+    if header[:len(REQUIRED_COLUMNS)] != REQUIRED_COLUMNS:
+        raise InputError("%s: wrong header %r, expected it to start with %s"
+                         % (trace, ",".join(header)[:80], ",".join(REQUIRED_COLUMNS)))
+    try:
+        data = np.loadtxt(trace, delimiter=",", skiprows=1, ndmin=2)
+    except (ValueError, OSError) as e:
+        raise InputError("%s: unreadable data: %s" % (trace, str(e).splitlines()[0][:120]))
+    if data.shape[0] < 2 or data.shape[1] != len(header):
+        raise InputError("%s: %d data rows of %d columns, expected >= 2 rows of %d columns"
+                         % (trace, data.shape[0], data.shape[1] if data.ndim == 2 else 0,
+                            len(header)))
+    if not np.all(np.isfinite(data)):
+        raise InputError("%s: non-finite values" % trace)
+    cols = {name: data[:, i] for i, name in enumerate(header)}
+    try:
+        with open(summary_path, "r", encoding="utf-8") as f:
+            summary = json.load(f)
+    except OSError:
+        raise InputError("%s: missing" % summary_path)
+    except ValueError as e:
+        raise InputError("%s: not JSON: %s" % (summary_path, e))
+    k = summary.get("k") if isinstance(summary, dict) else None
+    if not isinstance(k, (int, float)) or not (k > 0) or math.isinf(k):
+        raise InputError("%s: field k missing or not a positive number" % summary_path)
+    return {"solver": solver, "cols": cols, "summary": summary, "trace": trace,
+            "q": data[:, 1:8]}
+
+
+def stride_of(n):
+    return max(1, int(math.ceil(n / MAX_POINTS)))
+
+
+def save(fig, out_dir, stem, written, sources, title):
+    for ext in ("png", "svg"):
+        final = os.path.join(out_dir, "%s.%s" % (stem, ext))
+        tmp = os.path.join(out_dir, ".%s.tmp.%d.%s" % (stem, os.getpid(), ext))
+        try:
+            fig.savefig(tmp, dpi=120, format=ext)
+            os.replace(tmp, final)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+        written.append({"file": os.path.basename(final), "figure": title,
+                        "sources": [os.path.abspath(s) for s in sources]})
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--kinematic", required=True, help="run folder of the kinematic scenario")
+    ap.add_argument("--dynamic", help="run folder of the dynamic (\"robot\") scenario")
+    ap.add_argument("--out", required=True, help="folder for the figures")
+    ap.add_argument("--limits-deg", default="170,120,170,120,170,120,170",
+                    help="joint position limits |q_i| <= L_i, degrees, 7 values")
+    ap.add_argument("--qp-solver", default="qp-pdnn")
+    ap.add_argument("--dls-solver", default="dls")
+    args = ap.parse_args(argv)
+
+    try:
+        limits = [float(v) for v in args.limits_deg.split(",")]
+        if len(limits) != 7 or not all(0 < v < 1e6 for v in limits):
+            raise ValueError
+    except ValueError:
+        print("--limits-deg: %r: expected 7 positive numbers, e.g. 170,120,170,120,170,120,170"
+              % args.limits_deg, file=sys.stderr)
+        return 2
+
+    try:
+        qp = load_run(args.kinematic, args.qp_solver)
+        dls = load_run(args.kinematic, args.dls_solver)
+        robot = load_run(args.dynamic, args.qp_solver) if args.dynamic else None
+    except InputError as e:
+        print(str(e), file=sys.stderr)
+        return 2
+
+    out_dir = args.out
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        probe = os.path.join(out_dir, ".plot_figures.probe.%d" % os.getpid())
+        with open(probe, "w"):
+            pass
+        os.unlink(probe)
+    except OSError as e:
+        print("%s: cannot write figures here: %s" % (out_dir, e.strerror), file=sys.stderr)
+        return 2
+
+    import numpy as np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    plt.rcParams.update({"font.size": 10, "axes.grid": True, "grid.alpha": 0.3,
+                         "svg.hashsalt": "ikbench", "legend.fontsize": 9})
+
+    written = []
+
+    def line(ax, run, x, y, robot_run=False, **kw):
+        s = stride_of(len(x))
+        kw.setdefault("color", color_of(run["solver"]))
+        kw.setdefault("linestyle", ROBOT_STYLE if robot_run else "-")
+        kw.setdefault("label", label_of(run["solver"], robot_run))
+        kw.setdefault("linewidth", 1.2)
+        ax.plot(x[::s], y[::s], **kw)
+
+    # Fig. 4: desired trajectory, XY and XZ projections.
+    c = qp["cols"]
+    m = c["t"] >= 0
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    for ax, (a, b) in zip(axes, (("x", "y"), ("x", "z"))):
+        s = stride_of(m.sum())
+        ax.plot(c[a + "d"][m][::s], c[b + "d"][m][::s], color=DESIRED_COLOR, linewidth=1.4,
+                label="desired $r_d(t)$, eq. 29")
+        ax.plot(c[a + "d"][m][0], c[b + "d"][m][0], "o", color=DESIRED_COLOR, markersize=5,
+                label="$r_d(0)$")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel("%s [m]" % a)
+        ax.set_ylabel("%s [m]" % b)
+        ax.set_title("%s%s plane" % (a.upper(), b.upper()))
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
+    fig.suptitle("Paper Fig. 4: projections of the desired trajectory on the XY and XZ planes"
+                 " (k = %g 1/s)" % qp["summary"]["k"])
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    save(fig, out_dir, "fig4_desired", written, [qp["trace"]], "Fig. 4")
+    plt.close(fig)
+
+    # Fig. 5: kinetic energy against time.
+    fig, ax = plt.subplots(figsize=(10, 4.6))
+    for run in (qp, dls):
+        c = run["cols"]
+        m = c["t"] >= 0
+        line(ax, run, c["t"][m], c["ke"][m],
+             label=label_of(run["solver"]) + r", $\frac{1}{2}\dot\theta^T H \dot\theta$ (scenario H)")
+        if "ke_true" in c:
+            line(ax, run, c["t"][m], c["ke_true"][m], linestyle=":", linewidth=1.0,
+                 label=label_of(run["solver"]) + r", $\frac{1}{2}\dot\theta^T M(\theta) \dot\theta$ (true)")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("kinetic energy [J]")
+    ax.set_xlim(left=0)
+    ax.set_ylim(0, 1.3 * ax.get_ylim()[1])
+    ax.legend(loc="upper center", ncol=2)
+    ax.set_title("Paper Fig. 5: kinetic energy against time, QP vs damped least squares")
+    fig.tight_layout()
+    save(fig, out_dir, "fig5_kinetic_energy", written, [qp["trace"], dls["trace"]], "Fig. 5")
+    plt.close(fig)
+
+    # Fig. 6: first period, XY and XZ.
+    k = float(qp["summary"]["k"])
+    period = math.pi / k
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.8))
+    for ax, (a, b) in zip(axes, (("x", "y"), ("x", "z"))):
+        c = qp["cols"]
+        m = (c["t"] >= 0) & (c["t"] <= period + 1e-9)
+        ax.plot(c[a + "d"][m], c[b + "d"][m], color=DESIRED_COLOR, linewidth=5, alpha=0.25,
+                label="desired", solid_capstyle="round")
+        for run in (qp, dls):
+            c = run["cols"]
+            m = (c["t"] >= 0) & (c["t"] <= period + 1e-9)
+            line(ax, run, c[a][m], c[b][m])
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel("%s [m]" % a)
+        ax.set_ylabel("%s [m]" % b)
+        ax.set_title("%s%s plane" % (a.upper(), b.upper()))
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
+    fig.suptitle(u"Paper Fig. 6: first period of the end-effector path, t ∈ [0, π/k] = "
+                 "[0, %.2f s]" % period)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    save(fig, out_dir, "fig6_first_period", written, [qp["trace"], dls["trace"]], "Fig. 6")
+    plt.close(fig)
+
+    # Fig. 7: error norm against time (and, with a dynamic run, robot − kinematic below).
+    sources = [qp["trace"], dls["trace"]]
+    runs = [(qp, False), (dls, False)]
+    if robot is not None:
+        runs.append((robot, True))
+        sources.append(robot["trace"])
+        fig, (ax, axd) = plt.subplots(2, 1, figsize=(10, 6.2), sharex=True,
+                                      gridspec_kw={"height_ratios": [3, 1.3]})
+    else:
+        fig, ax = plt.subplots(figsize=(10, 4.6))
+        axd = None
+    lows = []
+    for run, is_robot in runs:
+        c = run["cols"]
+        m = c["t"] >= 0
+        err_mm = np.maximum(c["err"][m] * 1e3, 1e-6)
+        lows.append(np.percentile(err_mm, 1))
+        # The robot run lies on top of its kinematic twin: thin dashes over a wide pale line.
+        style = {"linewidth": 1.0} if is_robot else {"linewidth": 2.2, "alpha": 0.55}
+        line(ax, run, c["t"][m], err_mm, robot_run=is_robot,
+             label=label_of(run["solver"], is_robot) + u", Δr = %.2f mm"
+             % (run["summary"].get("mean_error_m", float("nan")) * 1e3), **style)
+    ax.set_yscale("log")
+    ax.set_ylim(bottom=10 ** math.floor(math.log10(max(min(lows), 1e-6))))
+    ax.set_ylabel(u"‖r − r_d‖ [mm] (log)")
+    ax.set_xlim(left=0)
+    ax.legend(loc="best")
+    ax.set_title("Paper Fig. 7: end-effector position error against time"
+                 + ("" if robot is not None else " (no dynamic run given)"))
+    if axd is not None:
+        ck, cr = qp["cols"], robot["cols"]
+        mk, mr = ck["t"] >= 0, cr["t"] >= 0
+        n = min(mk.sum(), mr.sum())
+        if np.allclose(ck["t"][mk][:n], cr["t"][mr][:n]):
+            d = (cr["err"][mr][:n] - ck["err"][mk][:n]) * 1e3
+            line(axd, robot, cr["t"][mr][:n], d, robot_run=True,
+                 label=u"%s: robot − kinematic" % label_of(robot["solver"], False).split(" kin")[0])
+            axd.axhline(0, color="0.3", linewidth=0.8)
+            lim_d = np.percentile(np.abs(d), 99.5) * 1.6   # the first steps' transient clipped
+            if lim_d > 0:
+                axd.set_ylim(-lim_d, lim_d)
+            axd.set_ylabel(u"Δ error [mm]")
+            axd.legend(loc="upper right")
+        axd.set_xlabel("t [s]")
+    else:
+        ax.set_xlabel("t [s]")
+    fig.tight_layout()
+    save(fig, out_dir, "fig7_error", written, sources, "Fig. 7")
+    plt.close(fig)
+
+    # Fig. 9: the joint closest to its limit, per solver.
+    lim = np.radians(np.array(limits))
+    fig, grid = plt.subplots(2, 2, figsize=(12, 8), gridspec_kw={"height_ratios": [1, 1]})
+    picked = []
+    for col, run in enumerate((qp, dls)):
+        ax, axz = grid[0, col], grid[1, col]
+        c = run["cols"]
+        margin = lim[None, :] - np.abs(run["q"])
+        j = int(np.unravel_index(np.argmin(margin), margin.shape)[1])
+        i = int(np.argmin(margin[:, j]))
+        qj = np.degrees(run["q"][:, j])
+        sign = 1.0 if run["q"][i, j] >= 0 else -1.0
+        L = sign * limits[j]
+        line(ax, run, c["t"], qj, label=u"θ%d" % (j + 1))
+        ax.axhline(L, color="k", linestyle="--", linewidth=1.2, label="limit %+g°" % L)
+        ax.plot([c["t"][i]], [qj[i]], "v" if sign > 0 else "^", color="k", markersize=6,
+                label=u"closest: %.2f° from limit at t = %.2f s"
+                % (np.degrees(margin[i, j]), c["t"][i]))
+        if c["t"][0] < 0:
+            ax.axvline(0, color="0.5", linewidth=0.8, linestyle=":")
+        lo, hi = min(qj.min(), L), max(qj.max(), L)
+        pad = 0.08 * (hi - lo if hi > lo else 1.0)
+        # Room for the legend on the side of the limit.
+        if sign > 0:
+            ax.set_ylim(lo - pad, hi + 4 * pad)
+        else:
+            ax.set_ylim(lo - 4 * pad, hi + pad)
+        ax.set_xlabel("t [s] (t < 0: approach)")
+        ax.set_ylabel(u"θ%d [deg]" % (j + 1))
+        ax.set_title(u"%s: joint %d (margin %.2f°)"
+                     % (label_of(run["solver"]), j + 1, np.degrees(margin[i, j])))
+        ax.legend(loc="upper left" if sign > 0 else "lower left", ncol=2, fontsize=8)
+        # Zoom: 1.5 s either side of the first step within 0.5° of the closest approach.
+        near = np.nonzero((margin[:, j] <= margin[i, j] + np.radians(0.5)) & (c["t"] >= 0))[0]
+        i0 = int(near[0]) if len(near) else i
+        w = (c["t"] >= c["t"][i0] - 1.5) & (c["t"] <= c["t"][i0] + 1.5)
+        axz.plot(c["t"][w], qj[w], color=color_of(run["solver"]), linewidth=1.5,
+                 label=u"θ%d (every step)" % (j + 1))
+        axz.axhline(L, color="k", linestyle="--", linewidth=1.2, label="limit %+g°" % L)
+        zl, zh = min(qj[w].min(), L), max(qj[w].max(), L)
+        zp = 0.08 * (zh - zl if zh > zl else 1.0)
+        axz.set_ylim(zl - zp, zh + zp)
+        axz.set_xlim(c["t"][w][0], c["t"][w][-1])
+        axz.set_xlabel("t [s]")
+        axz.set_ylabel(u"θ%d [deg]" % (j + 1))
+        axz.set_title(u"zoom: t = %.2f ± 1.5 s" % c["t"][i0])
+        axz.legend(loc="lower center" if sign > 0 else "upper center", fontsize=8)
+        picked.append({"solver": run["solver"], "joint": j + 1, "limit_deg": L,
+                       "min_margin_deg": float(np.degrees(margin[i, j])),
+                       "t_s": float(c["t"][i])})
+    fig.suptitle("Paper Fig. 9: the joint closest to its limit, QP (joint %d) vs DLS (joint %d)"
+                 % (picked[0]["joint"], picked[1]["joint"]))
+    fig.tight_layout()
+    save(fig, out_dir, "fig9_joint_limit", written, [qp["trace"], dls["trace"]], "Fig. 9")
+    plt.close(fig)
+
+    index = {"figures": written, "fig9_joints": picked, "limits_deg": limits}
+    final = os.path.join(out_dir, "figures.json")
+    tmp = os.path.join(out_dir, ".figures.json.tmp.%d" % os.getpid())
+    with open(tmp, "w", encoding="utf-8") as f:
+        json.dump(index, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, final)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
