@@ -143,8 +143,11 @@ TEST_P(SolverContract, MeetsThePoseTaskWhenFeasibleAndRegular) {
     if (((qdot - p.lower).array() < 1e-9).any() || ((p.upper - qdot).array() < 1e-9).any())
       continue;  // a bound is active: infeasible for the bounded solvers, not a contract case
     const double miss = (p.J * qdot - p.rdot).norm() / p.rdot.norm();
-    if (acc == Accuracy::exact) EXPECT_LT(miss, 1e-6) << "trial " << trial;
-    if (acc == Accuracy::damped) EXPECT_LT(miss, 0.1) << "trial " << trial;
+    if (acc == Accuracy::exact) {
+      EXPECT_LT(miss, 1e-6) << "trial " << trial;
+    } else if (acc == Accuracy::damped) {
+      EXPECT_LT(miss, 0.1) << "trial " << trial;
+    }
   }
   EXPECT_GT(regular, 10);
 }
@@ -168,7 +171,7 @@ TEST_P(SolverContract, BoundedSolversNeverLeaveTheBounds) {
 
 TEST_P(SolverContract, NoNaNNorUnboundedVelocityAtTheStretchedSingularPosture) {
   // θ = 0: the arm points straight up, J loses rank (every axis meets the vertical line).
-  for (const Eigen::Vector3d v : {Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0, 0, 0.1),
+  for (const Eigen::Vector3d& v : {Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0, 0, 0.1),
                                   Eigen::Vector3d(0.05, -0.05, 0.02)}) {
     for (bool pose : {false, true}) {
       const Problem p = robot().at(JointVec::Zero(), v, pose, Eigen::Vector3d(0.1, 0, 0));
