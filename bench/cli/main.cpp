@@ -13,6 +13,7 @@
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/scenario.hpp"
+#include "ikb/runner/sweep.hpp"
 #include "ikb/runner/table.hpp"
 #include "ikb/sim/robot_model.hpp"
 #include "ikb/runner/registry.hpp"
@@ -82,6 +83,27 @@ int render_command(const RenderCliOptions& o) {
   return 0;
 }
 
+struct SweepOptions {
+  std::string file, out;
+  unsigned jobs = 0;
+};
+
+// Validates every case, then runs them on --jobs threads and writes DIR/sweep.csv (deterministic)
+// and DIR/sweep_timing.csv (the solve times).
+int sweep_command(const SweepOptions& o) {
+  const ikb::Sweep sweep = ikb::load_sweep(o.file);
+  const std::filesystem::path out =
+      o.out.empty() ? std::filesystem::path("out") / sweep.name : std::filesystem::path(o.out);
+  ikb::prepare_sweep_dir(out);
+  const auto start = std::chrono::steady_clock::now();
+  const auto rows = ikb::run_sweep(sweep, o.jobs);
+  ikb::write_sweep(out, sweep, rows);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("sweep %s (%s): %zu cases -> %s/sweep.csv, sweep_timing.csv in %.1f s\n", sweep.name.c_str(),
+              sweep.scenario_file.c_str(), sweep.cases.size(), out.string().c_str(), wall);
+  return 0;
+}
+
 int list_command() {
   for (const auto& s : ikb::solver_catalog())
     std::printf("%-13s %s\n", std::string(s.name).c_str(), std::string(s.description).c_str());
@@ -123,6 +145,16 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-video", [&render](std::int64_t) { render.render.video = false; },
                        "Write only the PNG frames and the still (no ffmpeg needed)");
 
+  SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a scenario over the Cartesian product of parameter grids (a sweep file) on "
+               "several threads; write DIR/sweep.csv (one row per case, identical for any --jobs) "
+               "and DIR/sweep_timing.csv (solve times)");
+  sweep_cmd->add_option("file", sweep.file, "Sweep YAML file (e.g. scenarios/sweep_k.yaml)")->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Worker threads (default: the number of cores)")
+      ->check(CLI::Range(1u, 1024u));
+  sweep_cmd->add_option("--out", sweep.out, "Output folder (default: out/<sweep name>)");
+
   auto* list_cmd = app.add_subcommand("list", "List the solvers with a one-line description");
 
   try {
@@ -133,6 +165,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*list_cmd) return list_command();
+    if (*sweep_cmd) return sweep_command(sweep);
     if (*render_cmd) return render_command(render);
   } catch (const ikb::InputError& e) {
     std::fprintf(stderr, "ikbench: error: %s\n", e.what());

@@ -6,6 +6,7 @@ add_library(ikb_runner
   src/run.cpp
   src/run_dynamic.cpp
   src/scenario.cpp
+  src/sweep.cpp
   src/table.cpp)
 add_library(ikb::runner ALIAS ikb_runner)
 target_include_directories(ikb_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -152,11 +152,78 @@ void Scenario::validate() const {
   solver_options.validate(file + ": solver_params.");
 }
 
-Scenario load_scenario(const std::string& path) {
+namespace {
+
+// A copy of `n` without source marks: override values did not come from the scenario file, so
+// messages about them must not quote a line of it.
+YAML::Node unmarked(const YAML::Node& n) {
+  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  YAML::Node out;
+  if (n.IsSequence())
+    for (const auto& item : n) out.push_back(unmarked(item));
+  else if (n.IsMap())
+    for (const auto& kv : n) out[kv.first.Scalar()] = unmarked(kv.second);
+  return out;
+}
+
+// Sets root[a][b]...[z] = value for the dotted key "a.b...z", creating mappings on the way.
+void set_dotted(YAML::Node& root, const std::string& path, const std::string& key, const YAML::Node& value) {
+  YAML::Node cur;
+  cur.reset(root);
+  std::string done;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw InputError(path + ": " + key + ": empty part in the dotted key");
+    if (!cur.IsMap()) throw InputError(path + ": " + key + ": '" + done + "' is not a mapping");
+    if (dot == std::string::npos) {
+      cur[part] = value;
+      return;
+    }
+    const YAML::Node& ccur = cur;
+    if (!ccur[part]) cur[part] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = cur[part];
+    cur.reset(next);
+    done += (done.empty() ? "" : ".") + part;
+    start = dot + 1;
+  }
+}
+
+Scenario load_from(const std::string& path, const YAML::Node& root);
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) { return load_from(path, load_yaml(path, 0)); }
+
+Scenario load_scenario_with(const std::string& path, const ScenarioOverrides& overrides) {
+  YAML::Node root = load_yaml(path, 0);
+  if (!root.IsMap()) throw InputError(path + ": must be a mapping of keys to values");
+  for (const auto& [key, text] : overrides) {
+    YAML::Node value;
+    try {
+      value = unmarked(YAML::Load(text));
+    } catch (const YAML::Exception& e) {
+      throw InputError(path + ": " + key + ": malformed value '" + text + "': " + e.msg);
+    }
+    if (key == "solver") {
+      if (!value.IsScalar()) throw InputError(path + ": solver: must be one solver name, got '" + text + "'");
+      YAML::Node list(YAML::NodeType::Sequence);
+      list.push_back(value);
+      root["solvers"] = list;
+    } else {
+      set_dotted(root, path, key, value);
+    }
+  }
+  return load_from(path, root);
+}
+
+namespace {
+
+Scenario load_from(const std::string& path, const YAML::Node& root) {
   Scenario s;
   s.file = path;
   s.name = fs::path(path).stem().string();
-  const YAML::Node root = load_yaml(path, 0);
   YamlFields f(root, path, "");
   std::string model;
   f.string("name", s.name);
@@ -252,5 +319,7 @@ Scenario load_scenario(const std::string& path) {
   s.validate();
   return s;
 }
+
+}  // namespace
 
 }  // namespace ikb

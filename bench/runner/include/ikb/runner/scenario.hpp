@@ -4,6 +4,7 @@
 // and threshold) is chosen in the scenario file and said there.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ikb/runner/figure_eight.hpp"
@@ -66,5 +67,14 @@ struct Scenario {
 // Reads and validates a scenario file. Unknown keys, wrong types, NaN/inf and out-of-range
 // values throw InputError with the file, the line, the field and the valid choices.
 Scenario load_scenario(const std::string& path);
+
+// (dotted key, value as YAML text): "trajectory.k" = "0.2", "H" = "mass", "H" = "[1, 1, 1, 1, 1, 1, 1]".
+using ScenarioOverrides = std::vector<std::pair<std::string, std::string>>;
+
+// load_scenario with the overrides laid over the file's YAML (after `extends`) before it is
+// read, so they go through the same checks: an unknown key or a wrong value throws the same
+// InputError a scenario file would. "solver" = NAME sets `solvers: [NAME]`. Messages about an
+// override name `path` and the key but no line (the value is not in the file).
+Scenario load_scenario_with(const std::string& path, const ScenarioOverrides& overrides);
 
 }  // namespace ikb

@@ -1,0 +1,317 @@
+#include "ikb/runner/sweep.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <system_error>
+#include <thread>
+
+#include "ikb/error.hpp"
+#include "ikb/runner/output.hpp"
+#include "ikb/sim/robot_model.hpp"
+#include "yaml_fields.hpp"
+
+namespace ikb {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxCases = 100000;
+
+std::string where(const std::string& file, const YAML::Node& n) {
+  return n.Mark().line >= 0 ? file + ":" + std::to_string(n.Mark().line + 1) : file;
+}
+
+// A grid value as YAML text (for the loader) and as a CSV field (as written, flow style).
+std::string yaml_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+void append(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+void append_field(std::string& out, const std::string& v) {
+  if (v.find_first_of(",\"\n") == std::string::npos) {
+    out += v;
+    return;
+  }
+  out += '"';
+  for (char c : v) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
+// A swept value in the CSV: numbers in shortest round-trip form, anything else as written.
+void append_value(std::string& out, const std::string& v) {
+  double d = 0;
+  const auto res = std::from_chars(v.data(), v.data() + v.size(), d);
+  if (res.ec == std::errc() && res.ptr == v.data() + v.size() && std::isfinite(d))
+    append(out, d);
+  else
+    append_field(out, v);
+}
+
+class Progress {
+ public:
+  Progress(std::size_t total, bool enabled)
+      : total_(total), enabled_(enabled && total > 0), tty_(isatty(STDERR_FILENO) == 1),
+        start_(std::chrono::steady_clock::now()) {}
+
+  void done(std::size_t n) {
+    if (!enabled_) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = elapsed / static_cast<double>(n) * static_cast<double>(total_ - n);
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int fill = static_cast<int>(kWidth * n / total_);
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu cases, %.1f s, ETA %.1f s ", std::string(fill, '#').c_str(),
+                   std::string(kWidth - fill, '.').c_str(), n, total_, elapsed, eta);
+      if (n == total_) std::fputc('\n', stderr);
+    } else {
+      const std::size_t tenth = n * 10 / total_;
+      if (tenth > last_tenth_) {
+        last_tenth_ = tenth;
+        std::fprintf(stderr, "sweep: %zu/%zu cases (%zu %%), %.1f s, ETA %.1f s\n", n, total_, n * 100 / total_,
+                     elapsed, eta);
+      }
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  std::size_t total_;
+  bool enabled_, tty_;
+  std::size_t last_tenth_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+Sweep load_sweep(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw InputError(path + ": sweep file not found or not a file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(path + ": empty sweep file");
+  Sweep sw;
+  sw.file = path;
+  sw.name = fs::path(path).stem().string();
+  YamlFields f(root, path, "");
+  std::string scenario;
+  f.string("scenario", scenario);
+  if (scenario.empty()) f.fail(root, "scenario", "required: the scenario file, relative to this file");
+  sw.scenario_file = (fs::path(path).parent_path() / scenario).lexically_normal().string();
+  ScenarioOverrides base;
+  if (f.has("duration")) {
+    double d = 0;
+    f.number("duration", d, [](double v) { return v > 0; }, "a finite number > 0 (s)");
+    base.emplace_back("duration", yaml_text(f.child("duration")));
+  }
+  if (!f.has("grid")) f.fail(root, "grid", "required: a mapping of dotted scenario keys to lists of values");
+  const YAML::Node grid = f.child("grid");
+  f.finish();
+  if (!grid.IsMap() || grid.size() == 0)
+    f.fail(grid, "grid", "must be a non-empty mapping of dotted scenario keys (trajectory.k, solver, "
+                         "solver_params.qp-pdnn.gamma, ...) to lists of values");
+
+  std::vector<std::vector<std::string>> values;
+  std::vector<YAML::Node> key_nodes;
+  for (const auto& kv : grid) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string at = where(path, kv.first) + ": grid: " + key;
+    if (key == "solvers") throw InputError(at + ": sweep `solver` (one solver per case), not `solvers`");
+    if (std::find(sw.keys.begin(), sw.keys.end(), key) != sw.keys.end())
+      throw InputError(at + ": given twice");
+    if (!kv.second.IsSequence()) throw InputError(at + ": must be a list of values, e.g. [0.1, 0.2]");
+    if (kv.second.size() == 0) throw InputError(at + ": empty list: give at least one value");
+    std::vector<std::string> vs;
+    for (const auto& item : kv.second) {
+      if (!item.IsDefined() || item.IsNull()) throw InputError(where(path, item) + ": grid: " + key + ": empty value");
+      vs.push_back(yaml_text(item));
+    }
+    sw.keys.push_back(key);
+    values.push_back(std::move(vs));
+    key_nodes.push_back(kv.first);
+  }
+  if (std::find(sw.keys.begin(), sw.keys.end(), "solver") == sw.keys.end()) {
+    // the scenario's own solvers, as the last dimension
+    Scenario s;
+    try {
+      s = load_scenario_with(sw.scenario_file, base);
+    } catch (const InputError& e) {
+      throw InputError(path + ": scenario: " + e.what());
+    }
+    sw.keys.push_back("solver");
+    values.push_back(s.solvers);
+    key_nodes.push_back(YAML::Node());
+  }
+
+  std::size_t total = 1;
+  for (const auto& v : values) {
+    if (total > kMaxCases / v.size())
+      throw InputError(path + ": grid: more than " + std::to_string(kMaxCases) + " cases");
+    total *= v.size();
+  }
+  const std::size_t solver_dim =
+      static_cast<std::size_t>(std::find(sw.keys.begin(), sw.keys.end(), "solver") - sw.keys.begin());
+  sw.cases.reserve(total);
+  std::vector<std::size_t> idx(values.size(), 0);
+  for (std::size_t c = 0; c < total; ++c) {
+    SweepCase sc;
+    ScenarioOverrides ov = base;
+    for (std::size_t d = 0; d < values.size(); ++d) {
+      sc.values.push_back(values[d][idx[d]]);
+      ov.emplace_back(sw.keys[d], values[d][idx[d]]);
+    }
+    try {
+      sc.scenario = load_scenario_with(sw.scenario_file, ov);
+    } catch (const InputError& e) {
+      // name the grid key the message is about (the first one it mentions), else the case
+      std::string culprit;
+      for (std::size_t d = 0; d < values.size() && culprit.empty(); ++d) {
+        const std::string& k = sw.keys[d];
+        const std::string what = e.what();
+        const std::string field = k == "solver" ? "solvers" : k;
+        if (what.find(": " + field + ":") != std::string::npos)
+          culprit = where(path, key_nodes[d]) + ": grid: " + k + " = " + sc.values[d];
+      }
+      if (culprit.empty()) {
+        culprit = path + ": case " + std::to_string(c) + " (";
+        for (std::size_t d = 0; d < values.size(); ++d)
+          culprit += (d ? ", " : "") + sw.keys[d] + " = " + sc.values[d];
+        culprit += ")";
+      }
+      throw InputError(culprit + ": " + e.what());
+    }
+    sc.solver = sc.values[solver_dim];
+    sw.cases.push_back(std::move(sc));
+    for (std::size_t d = values.size(); d-- > 0;) {  // the last key varies fastest
+      if (++idx[d] < values[d].size()) break;
+      idx[d] = 0;
+    }
+  }
+  return sw;
+}
+
+std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress) {
+  const std::size_t n = sweep.cases.size();
+  std::map<std::string, std::unique_ptr<RobotModel>> models;
+  for (const auto& c : sweep.cases) {
+    auto& m = models[c.scenario.model];
+    if (!m) m = std::make_unique<RobotModel>(c.scenario.model);
+    m->site_id(c.scenario.site);  // unknown site: fail before running anything
+  }
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(n, 1)));
+
+  std::vector<Summary> rows(n);
+  std::atomic<std::size_t> next{0};
+  std::mutex done_mutex;  // only the progress count, once per case
+  std::size_t done = 0;
+  Progress bar(n, progress);
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
+      if (i >= n) return;
+      try {
+        const SweepCase& c = sweep.cases[i];
+        rows[i] = run(c.scenario, *models.at(c.scenario.model), c.solver).summary;  // trace dropped here
+      } catch (...) {
+        std::lock_guard lock(done_mutex);
+        if (!error) error = std::current_exception();
+        next.store(n);
+        return;
+      }
+      std::lock_guard lock(done_mutex);
+      bar.done(++done);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  return rows;
+}
+
+std::string sweep_csv(const Sweep& sweep, const std::vector<Summary>& rows) {
+  std::string out;
+  for (const auto& k : sweep.keys) append_field(out, k), out += ',';
+  out += "solver,scenario,k,dt,duration,steps,mean_error_m,max_error_m,mean_kinetic_energy,"
+         "min_limit_margin_rad,position_limit_violations,velocity_limit_violations,status,"
+         "mean_kinetic_energy_true,completed_s\n";
+  for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i) {
+    for (const auto& v : sweep.cases[i].values) append_value(out, v), out += ',';
+    const Summary& s = rows[i];
+    append_field(out, s.solver), out += ',';
+    append_field(out, s.scenario), out += ',';
+    append(out, s.k), out += ',';
+    append(out, s.dt), out += ',';
+    append(out, s.duration), out += ',';
+    out += std::to_string(s.steps) + ',';
+    append(out, s.mean_error_m), out += ',';
+    append(out, s.max_error_m), out += ',';
+    append(out, s.mean_kinetic_energy), out += ',';
+    append(out, s.min_limit_margin_rad), out += ',';
+    out += std::to_string(s.position_limit_violations) + ',';
+    out += std::to_string(s.velocity_limit_violations) + ',';
+    append_field(out, s.status), out += ',';
+    append(out, s.mean_kinetic_energy_true), out += ',';
+    append(out, s.completed_s), out += '\n';
+  }
+  return out;
+}
+
+std::string sweep_timing_csv(const Sweep& sweep, const std::vector<Summary>& rows) {
+  std::string out = "case,";
+  for (const auto& k : sweep.keys) append_field(out, k), out += ',';
+  out += "solve_time_ns_mean,solve_time_ns_p99\n";
+  for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i) {
+    out += std::to_string(i) + ',';
+    for (const auto& v : sweep.cases[i].values) append_value(out, v), out += ',';
+    append(out, rows[i].solve_time_ns_mean), out += ',';
+    append(out, rows[i].solve_time_ns_p99), out += '\n';
+  }
+  return out;
+}
+
+void prepare_sweep_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(dir.string() + ": cannot create output folder" + (ec ? ": " + ec.message() : ""));
+  const fs::path probe = dir / ".ikb_sweep_probe.tmp";
+  { std::ofstream(probe, std::ios::binary | std::ios::trunc) << ""; }
+  const bool ok = fs::exists(probe, ec);
+  fs::remove(probe, ec);
+  if (!ok) throw InputError(dir.string() + ": output folder is not writable");
+}
+
+void write_sweep(const fs::path& dir, const Sweep& sweep, const std::vector<Summary>& rows) {
+  write_file_atomic(dir / "sweep.csv", sweep_csv(sweep, rows));
+  write_file_atomic(dir / "sweep_timing.csv", sweep_timing_csv(sweep, rows));
+}
+
+}  // namespace ikb
