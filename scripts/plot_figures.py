@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Figures 4-7 and 9 of the paper from `ikbench run` output folders.
 
-    plot_figures.py --kinematic DIR [--dynamic DIR2] --out FIGDIR
+    plot_figures.py --kinematic DIR [--dynamic DIR2] [--limit DIR3] --out FIGDIR
                     [--limits-deg 170,120,170,120,170,120,170]
                     [--qp-solver qp-pdnn] [--dls-solver dls]
 
 DIR and DIR2 are run folders (DIR/<solver>/trace.csv and summary.json, README "Output").
+With --limit, Fig. 9 is drawn from DIR3's runs (a scenario whose joints reach their limits)
+instead of DIR's. Importable: scripts/report.py calls main() and load_run() (cached per trace).
 Writes FIGDIR/fig{4,5,6,7,9}_*.{png,svg} and FIGDIR/figures.json (each file and the traces it
 was drawn from). Every file is written under a temporary name and renamed. Bad input (missing
 folder or file, wrong header, non-numeric data) prints one line naming the file on stderr and
@@ -57,8 +59,18 @@ def label_of(solver, robot=False):
     return name + (" robot (dynamic)" if robot else " kinematic")
 
 
+_RUN_CACHE = {}
+
+
 def load_run(run_dir, solver):
-    """Returns dict with columns (numpy arrays), summary and the trace path."""
+    """Returns dict with columns (numpy arrays), summary and the trace path (cached)."""
+    key = (os.path.abspath(run_dir), solver)
+    if key not in _RUN_CACHE:
+        _RUN_CACHE[key] = _load_run(run_dir, solver)
+    return _RUN_CACHE[key]
+
+
+def _load_run(run_dir, solver):
     import numpy as np
     if not os.path.isdir(run_dir):
         raise InputError("%s: no such run folder" % run_dir)
@@ -124,6 +136,7 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--kinematic", required=True, help="run folder of the kinematic scenario")
     ap.add_argument("--dynamic", help="run folder of the dynamic (\"robot\") scenario")
+    ap.add_argument("--limit", help="run folder drawn in Fig. 9 (default: --kinematic)")
     ap.add_argument("--out", required=True, help="folder for the figures")
     ap.add_argument("--limits-deg", default="170,120,170,120,170,120,170",
                     help="joint position limits |q_i| <= L_i, degrees, 7 values")
@@ -144,6 +157,10 @@ def main(argv):
         qp = load_run(args.kinematic, args.qp_solver)
         dls = load_run(args.kinematic, args.dls_solver)
         robot = load_run(args.dynamic, args.qp_solver) if args.dynamic else None
+        if args.limit:
+            lim_qp, lim_dls = load_run(args.limit, args.qp_solver), load_run(args.limit, args.dls_solver)
+        else:
+            lim_qp, lim_dls = qp, dls
     except InputError as e:
         print(str(e), file=sys.stderr)
         return 2
@@ -297,7 +314,7 @@ def main(argv):
     lim = np.radians(np.array(limits))
     fig, grid = plt.subplots(2, 2, figsize=(12, 8), gridspec_kw={"height_ratios": [1, 1]})
     picked = []
-    for col, run in enumerate((qp, dls)):
+    for col, run in enumerate((lim_qp, lim_dls)):
         ax, axz = grid[0, col], grid[1, col]
         c = run["cols"]
         margin = lim[None, :] - np.abs(run["q"])
@@ -346,7 +363,7 @@ def main(argv):
     fig.suptitle("Paper Fig. 9: the joint closest to its limit, QP (joint %d) vs DLS (joint %d)"
                  % (picked[0]["joint"], picked[1]["joint"]))
     fig.tight_layout()
-    save(fig, out_dir, "fig9_joint_limit", written, [qp["trace"], dls["trace"]], "Fig. 9")
+    save(fig, out_dir, "fig9_joint_limit", written, [lim_qp["trace"], lim_dls["trace"]], "Fig. 9")
     plt.close(fig)
 
     index = {"figures": written, "fig9_joints": picked, "limits_deg": limits}

@@ -18,6 +18,7 @@ add_executable(ikb_tests
   dynamic_test.cpp
   figure_eight_test.cpp
   cli_test.cpp
+  report_test.cpp
   sweep_test.cpp
   render_test.cpp
   model_test.cpp

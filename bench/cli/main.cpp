@@ -17,6 +17,7 @@
 #include "ikb/runner/table.hpp"
 #include "ikb/sim/robot_model.hpp"
 #include "ikb/runner/registry.hpp"
+#include "report_command.hpp"
 
 namespace {
 
@@ -157,6 +158,15 @@ int main(int argc, char** argv) {
 
   auto* list_cmd = app.add_subcommand("list", "List the solvers with a one-line description");
 
+  ikb::cli::ReportOptions report;
+  auto* report_cmd = app.add_subcommand(
+      "report", "Rerun the paper's experiments (runs, sweeps, renders) into DIR/data/ and write "
+                "DIR/report.md and its figures with scripts/report.py (IKB_REPORT_SCRIPT overrides it)");
+  report_cmd->add_option("--out", report.out, "Output folder")->capture_default_str();
+  report_cmd->add_option("--jobs", report.jobs, "Worker threads (default: the number of cores)")
+      ->check(CLI::Range(1u, 1024u));
+  report_cmd->add_flag("--video", report.video, "Also render an MP4 per solver (needs ffmpeg)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -167,6 +177,7 @@ int main(int argc, char** argv) {
     if (*list_cmd) return list_command();
     if (*sweep_cmd) return sweep_command(sweep);
     if (*render_cmd) return render_command(render);
+    if (*report_cmd) return ikb::cli::report_command(report);
   } catch (const ikb::InputError& e) {
     std::fprintf(stderr, "ikbench: error: %s\n", e.what());
     return 2;

@@ -1,0 +1,296 @@
+// `ikbench report`: runs the paper's experiments and writes what scripts/report.py reads:
+//   DIR/data/kinematic/<solver>/{trace.csv,summary.json}   figure8.yaml, qp-pdnn and dls
+//   DIR/data/dynamic/qp-pdnn/{trace.csv,summary.json}      figure8_robot.yaml
+//   DIR/data/limit/<solver>/{trace.csv,summary.json}       figure8_limit.yaml, qp-pdnn and dls
+//   DIR/data/{sweep_k,solvers,gamma_mu,dt}/{sweep.csv,sweep_timing.csv}   scenarios/report/*.yaml
+//   DIR/data/renders/<solver>/still.png (+ <solver>.mp4 with --video)
+//   DIR/data/manifest.json
+// Everything (the script's report.md and figures included) is built in DIR/.report-tmp-XXXXXX
+// and moved into DIR at the end; on any failure the temporary folder is removed (and DIR, if
+// this command created it), so an existing DIR is left as it was.
+#include "report_command.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "ikb/error.hpp"
+#include "ikb/render/render.hpp"
+#include "ikb/runner/output.hpp"
+#include "ikb/runner/run.hpp"
+#include "ikb/runner/scenario.hpp"
+#include "ikb/runner/sweep.hpp"
+#include "ikb/sim/robot_model.hpp"
+
+extern char** environ;
+
+namespace ikb::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kPython = "/usr/bin/python3";
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else out += c;
+  }
+  return out + "\"";
+}
+
+// Removes the temporary folder (and DIR, if we created it) unless released.
+struct TempGuard {
+  fs::path tmp, dir;
+  bool created_dir = false;
+  bool armed = true;
+  ~TempGuard() {
+    if (!armed) return;
+    std::error_code ec;
+    if (!tmp.empty()) fs::remove_all(tmp, ec);
+    if (created_dir) fs::remove_all(dir, ec);
+  }
+};
+
+struct RunTask {
+  const Scenario* scenario;
+  const RobotModel* model;
+  std::string solver;
+  fs::path out;
+};
+
+// Runs the tasks on `jobs` threads; each writes DIR/<solver>/{trace.csv,summary.json}.
+void run_tasks(const std::vector<RunTask>& tasks, unsigned jobs) {
+  std::atomic<std::size_t> next{0};
+  std::mutex m;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= tasks.size()) return;
+      try {
+        const RunTask& t = tasks[i];
+        write_run(t.out, run(*t.scenario, *t.model, t.solver));
+      } catch (...) {
+        std::lock_guard lock(m);
+        if (!error) error = std::current_exception();
+        next.store(tasks.size());
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const unsigned n = static_cast<unsigned>(std::min<std::size_t>(jobs, tasks.size()));
+  for (unsigned j = 1; j < n; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+// Runs `python3 script --data DATA --out OUT`, its output passing through; returns its status.
+int run_script(const std::string& script, const fs::path& data, const fs::path& out, std::string& why) {
+  std::vector<std::string> args{kPython, script, "--data", data.string(), "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  pid_t pid = 0;
+  if (const int rc = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ); rc != 0) {
+    why = std::string("cannot start ") + kPython + ": " + std::strerror(rc);
+    return -1;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) {
+      why = std::string("waitpid: ") + std::strerror(errno);
+      return -1;
+    }
+  if (WIFEXITED(status)) {
+    if (WEXITSTATUS(status) != 0) why = "exited with status " + std::to_string(WEXITSTATUS(status));
+    return WEXITSTATUS(status);
+  }
+  why = "killed by signal " + std::to_string(WTERMSIG(status));
+  return -1;
+}
+
+}  // namespace
+
+int report_command(const ReportOptions& o) {
+  const auto t_start = Clock::now();
+  const fs::path source = IKB_SOURCE_DIR;
+  const fs::path scenarios = source / "scenarios";
+  const char* env_script = std::getenv("IKB_REPORT_SCRIPT");
+  const std::string script =
+      env_script && *env_script ? std::string(env_script) : (source / "scripts" / "report.py").string();
+  const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+
+  // Everything that can be checked before the ~minute of runs is checked first.
+  if (access(kPython, X_OK) != 0)
+    throw InputError(std::string("report: ") + kPython + " not found (apt-get install python3 python3-matplotlib)");
+  if (!fs::is_regular_file(script))
+    throw InputError("report: plotting script " + script + " not found (set IKB_REPORT_SCRIPT to override)");
+  if (o.video && render::find_ffmpeg().empty())
+    throw InputError("report: --video: ffmpeg not found on PATH (apt-get install ffmpeg)");
+
+  const std::string f_kin = (scenarios / "figure8.yaml").string();
+  const std::string f_dyn = (scenarios / "figure8_robot.yaml").string();
+  const std::string f_lim = (scenarios / "figure8_limit.yaml").string();
+  const std::vector<std::pair<std::string, std::string>> sweep_files{
+      {"sweep_k", (scenarios / "report" / "sweep_k.yaml").string()},
+      {"solvers", (scenarios / "report" / "solvers.yaml").string()},
+      {"gamma_mu", (scenarios / "report" / "gamma_mu.yaml").string()},
+      {"dt", (scenarios / "report" / "dt.yaml").string()}};
+  const std::vector<std::string> pair{"qp-pdnn", "dls"};
+
+  // Load and validate every scenario and sweep (InputError names the file and field).
+  const auto t_load = Clock::now();
+  Scenario kin = load_scenario(f_kin), dyn = load_scenario(f_dyn), lim = load_scenario(f_lim);
+  std::vector<Sweep> sweeps;
+  for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));
+  const RobotModel model(kin.model);
+  model.site_id(kin.site);
+  if (dyn.model != kin.model || lim.model != kin.model)
+    throw InputError("report: figure8_robot.yaml and figure8_limit.yaml must use figure8.yaml's model");
+  std::vector<std::pair<std::string, double>> timings;
+  timings.emplace_back("load", seconds_since(t_load));
+
+  // DIR and its temporary folder.
+  const fs::path dir = o.out;
+  TempGuard guard;
+  guard.dir = dir;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    if (!fs::create_directories(dir, ec) || ec)
+      throw InputError("report: cannot create " + dir.string() + ": " + ec.message());
+    guard.created_dir = true;
+  } else if (!fs::is_directory(dir, ec)) {
+    throw InputError("report: --out " + dir.string() + " exists and is not a folder");
+  }
+  std::string tmpl = (dir / ".report-tmp-XXXXXX").string();
+  if (!mkdtemp(tmpl.data()))
+    throw InputError("report: cannot write to " + dir.string() + ": " + std::strerror(errno));
+  const fs::path tmp = tmpl;
+  guard.tmp = tmp;
+  const fs::path data = tmp / "data";
+  fs::create_directories(data);
+
+  auto step = [&](const std::string& name, const std::string& what, auto&& fn) {
+    std::fprintf(stderr, "report: %s ...\n", what.c_str());
+    const auto t0 = Clock::now();
+    fn();
+    const double s = seconds_since(t0);
+    timings.emplace_back(name, s);
+    std::fprintf(stderr, "report: %s ... %.1f s\n", what.c_str(), s);
+  };
+
+  step("runs", "kinematic, dynamic and limit runs (5 runs, " + std::to_string(jobs) + " jobs)", [&] {
+    std::vector<RunTask> tasks;
+    tasks.push_back({&dyn, &model, "qp-pdnn", data / "dynamic"});  // the longest first
+    for (const auto& s : pair) tasks.push_back({&kin, &model, s, data / "kinematic"});
+    for (const auto& s : pair) tasks.push_back({&lim, &model, s, data / "limit"});
+    run_tasks(tasks, jobs);
+  });
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    const Sweep& sw = sweeps[i];
+    const std::string& name = sweep_files[i].first;
+    step("sweep_" + name,
+         "sweep " + name + " (" + std::to_string(sw.cases.size()) + " cases, " + std::to_string(jobs) + " jobs)",
+         [&] {
+           const fs::path d = data / name;
+           prepare_sweep_dir(d);
+           write_sweep(d, sw, run_sweep(sw, jobs, tty));
+         });
+  }
+
+  step("renders", std::string("renders (stills") + (o.video ? " and videos)" : ")"), [&] {
+    for (const auto& solver : pair) {
+      Scenario sc = kin;
+      sc.solvers = {solver};
+      sc.duration = std::min(sc.duration, std::acos(-1.0) / sc.trajectory.k);  // the first period
+      sc.validate();
+      const RunResult r = run_kinematic(sc, model, solver);
+      render::RenderOptions ro;
+      if (!o.video) {
+        ro.video = false;
+        ro.every_s = sc.duration;  // two frames: t = 0 and the end of the period
+      }
+      const fs::path d = data / "renders" / solver;
+      render::render_run(sc, model, r, solver, d, ro);
+      fs::remove_all(d / "frames");  // the still (and the video) are what the report uses
+    }
+  });
+
+  // The manifest, before the script (it reads it).
+  {
+    std::string m = "{\n  \"scenarios\": {\n";
+    m += "    \"kinematic\": " + json_string(f_kin) + ",\n";
+    m += "    \"dynamic\": " + json_string(f_dyn) + ",\n";
+    m += "    \"limit\": " + json_string(f_lim) + "\n  },\n  \"sweeps\": {\n";
+    for (std::size_t i = 0; i < sweep_files.size(); ++i)
+      m += "    " + json_string(sweep_files[i].first) + ": " + json_string(sweep_files[i].second) +
+           (i + 1 < sweep_files.size() ? ",\n" : "\n");
+    m += "  },\n  \"timings_s\": {\n";
+    for (std::size_t i = 0; i < timings.size(); ++i) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3f", timings[i].second);
+      m += "    " + json_string(timings[i].first) + ": " + buf + (i + 1 < timings.size() ? ",\n" : "\n");
+    }
+    m += "  },\n  \"jobs\": " + std::to_string(jobs) + ",\n";
+    m += "  \"video\": " + std::string(o.video ? "true" : "false") + ",\n";
+    m += "  \"ikbench_version\": " + json_string(IKB_VERSION) + "\n}\n";
+    write_file_atomic(data / "manifest.json", m);
+  }
+
+  step("script", "report.py", [&] {
+    std::string why;
+    if (run_script(script, data, tmp, why) != 0)
+      throw InputError("report: " + script + " " + why + " (nothing written to " + dir.string() + ")");
+  });
+
+  // Move everything into DIR, replacing what the previous report wrote under the same names.
+  for (const auto& entry : fs::directory_iterator(tmp)) {
+    const fs::path target = dir / entry.path().filename();
+    fs::remove_all(target, ec);
+    fs::rename(entry.path(), target, ec);
+    if (ec) throw InputError("report: cannot move " + entry.path().string() + " to " + target.string() + ": " + ec.message());
+  }
+  fs::remove_all(tmp, ec);
+  guard.armed = false;
+
+  std::fprintf(stderr, "report: total %.1f s ->", seconds_since(t_start));
+  for (const auto& [name, s] : timings) std::fprintf(stderr, " %s %.1f s", name.c_str(), s);
+  std::fprintf(stderr, "\n");
+  std::printf("report -> %s/ (report.md, data/) in %.1f s\n", dir.string().c_str(), seconds_since(t_start));
+  return 0;
+}
+
+}  // namespace ikb::cli

@@ -1,0 +1,6 @@
+# `ikbench report`, beyond the paper: every solver of `ikbench list` on the paper's figure-eight
+# with the paper's H and with H = M(θ) (the true kinetic energy). 20 cases -> data/solvers/sweep.csv.
+scenario: ../figure8.yaml
+grid:
+  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  H: [paper, mass]
