@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# The main job: install, build, and run the paper's scenario with both solvers.
+# The main job: install, build, run the paper's scenario with both solvers (the comparison
+# table), then `ikbench report`: every experiment of the paper rerun, figures and
+# reports/report.md + report.html written from the data just produced.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/release/bin/ikbench run scenarios/figure8.yaml --out out/figure8
+build/release/bin/ikbench report --out reports
