@@ -476,8 +476,10 @@ def main(argv):
     H(1, "ikbench report: minimum-kinetic-energy IK (QP/PDNN) vs DLS on the KUKA LWR")
     cmd = manifest.get("command") or "ikbench report"
     date = manifest.get("date") or t_start.strftime("%Y-%m-%d %H:%M")
+    # paths relative to the report: the folder it is built in is renamed into place afterwards
     P("Produced by `%s` on %s; figures and text by `scripts/report.py --data %s --out %s`. "
-      "Every number below is read from the CSV/JSON files in the data folder." % (cmd, date, D, out))
+      "Every number below is read from the CSV/JSON files in the data folder." %
+      (cmd, date, os.path.relpath(D, out), "."))
     tim = manifest.get("timings_s")
     if isinstance(tim, dict) and tim:
         TAB(["step", "wall time [s]"], [[str(k), "%.2f" % v if isinstance(v, (int, float)) else
@@ -529,7 +531,7 @@ def main(argv):
                                    so.get(r, "velocity_limit_violations", int)),
                       "%.0f / %.0f" % tm, so.get(r, "status")])
     P("Every solver on the figure-eight with the paper's H (duration %s s, from %s):"
-      % (so.get(so.rows[0], "duration") if so.rows else "?", so.path))
+      % (so.get(so.rows[0], "duration") if so.rows else "?", os.path.relpath(so.path, out)))
     TAB(head, trows)
     if trows:
         lo = min(trows, key=lambda r: float(r[3]))
