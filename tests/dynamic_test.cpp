@@ -92,7 +92,9 @@ TEST_F(RobotScenario, ServosKeepTheRobotOnTheCommand) {
     // within the effort limits (MuJoCo clamps at them): DLS's servos reach them for a few ms at
     // the commanded velocity step at t = 0, the network's smoother θ̇ stays far below
     EXPECT_LE(s.max_actuator_force_ratio, 1.0);
-    if (i == 0) EXPECT_LT(s.max_actuator_force_ratio, 0.5);
+    if (i == 0) {
+      EXPECT_LT(s.max_actuator_force_ratio, 0.5);
+    }
   }
 }
 
