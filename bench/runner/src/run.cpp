@@ -130,8 +130,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   const Eigen::Matrix3d R_desired = data.site_rotation(site);  // pose task: hold the start orientation
   const detail::DesiredPath path(sc, r_start, n_approach);
 
-  std::array<long long, kStatusCount> counts{};
-  Status worst = Status::ok;
+  detail::StatusTally tally;
   long long rows = 0;
   for (long long i = 0; i < n_total; ++i) {
     const double t = static_cast<double>(i - n_approach) * sc.dt;
@@ -165,20 +164,8 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     p.theta = theta;
     if (hook) hook(StepView{t, rd, vd, p});
 
-    const auto start = std::chrono::steady_clock::now();
-    StepResult step = solver->solve(p, out);
-    const auto stop = std::chrono::steady_clock::now();
-
-    if (step.status == Status::diverged || !out.allFinite() ||
-        out.cwiseAbs().maxCoeff() > kDivergedOutput) {
-      worst = Status::diverged;
-      ++counts[static_cast<int>(Status::diverged)];
-      break;  // nothing non-finite reaches the trace
-    }
-    ++counts[static_cast<int>(step.status)];
-    worst = std::max(worst, step.status);
-    times[static_cast<std::size_t>(rows)] =
-        std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+    if (!detail::timed_solve(*solver, p, out, tally, times[static_cast<std::size_t>(rows)]))
+      break;  // diverged: nothing non-finite reaches the trace
 
     // θ̇ of this row: the solver's output, or at the acceleration level θ̇ + Δt θ̈ (semi-implicit
     // Euler, so that θ of the next row is θ + Δt θ̇ as at the velocity level)
@@ -192,7 +179,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   }
   result.trace.resize(static_cast<std::size_t>(rows));
   times.resize(static_cast<std::size_t>(rows));
-  result.summary = detail::summarise(sc, solver_name, model, result.trace, times, worst, counts);
+  result.summary = detail::summarise(sc, solver_name, model, result.trace, times, tally.worst, tally.counts);
   return result;
 }
 

@@ -2,6 +2,9 @@
 // What run_kinematic (run.cpp) and run_dynamic (run_dynamic.cpp) share: the desired point
 // (approach, then eq. 29), the step counts, the divergence test and the summary. Private to the
 // runner.
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "ikb/runner/run.hpp"
+#include "ikb/solvers/solver.hpp"
 
 namespace ikb::detail {
 
@@ -33,6 +37,30 @@ class DesiredPath {
   Eigen::Vector3d r_start_, v_approach_;
   double t0_;
 };
+
+// Step statuses of a run: the worst one seen and how many of each.
+struct StatusTally {
+  Status worst = Status::ok;
+  std::array<long long, kStatusCount> counts{};
+};
+
+// One solve of the control loop, timed (steady_clock around the call only). Returns false, and
+// tallies `diverged`, if the output is non-finite or beyond kDivergedOutput: the run stops there
+// and nothing non-finite reaches the trace.
+inline bool timed_solve(Solver& solver, const Problem& p, JointVec& out, StatusTally& tally,
+                        std::int64_t& ns) {
+  const auto start = std::chrono::steady_clock::now();
+  const StepResult step = solver.solve(p, out);
+  const auto stop = std::chrono::steady_clock::now();
+  const Status status = (step.status == Status::diverged || !out.allFinite() ||
+                         out.cwiseAbs().maxCoeff() > kDivergedOutput)
+                            ? Status::diverged
+                            : step.status;
+  ++tally.counts[static_cast<int>(status)];
+  tally.worst = std::max(tally.worst, status);
+  ns = std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+  return status != Status::diverged;
+}
 
 // One trace row: θ and θ̇ of the step, the flange at θ and the desired point, ‖r − r_d‖,
 // ½θ̇ᵀHθ̇ with the scenario's H (H_ke), ½θ̇ᵀM(θ)θ̇, and the orientation error angle.

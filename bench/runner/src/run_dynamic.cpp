@@ -68,8 +68,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
   const Eigen::Matrix3d R_desired = kin.site_rotation(site);  // pose task: hold the start orientation
   const detail::DesiredPath path(sc, r_start, n.approach);
 
-  std::array<long long, kStatusCount> counts{};
-  Status worst = Status::ok;
+  detail::StatusTally tally;
   DynamicStats& stats = result.dynamic;
   double flange_err_sum = 0;
   long long flange_err_n = 0;
@@ -123,19 +122,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
     p.theta = theta_seen;
     if (hook) hook(StepView{t, rd, vd, p});
 
-    const auto start = std::chrono::steady_clock::now();
-    StepResult step = solver->solve(p, out);
-    const auto stop = std::chrono::steady_clock::now();
-    if (step.status == Status::diverged || !out.allFinite() ||
-        out.cwiseAbs().maxCoeff() > detail::kDivergedOutput) {
-      worst = Status::diverged;
-      ++counts[static_cast<int>(Status::diverged)];
-      break;
-    }
-    ++counts[static_cast<int>(step.status)];
-    worst = std::max(worst, step.status);
-    times[static_cast<std::size_t>(rows)] =
-        std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+    if (!detail::timed_solve(*solver, p, out, tally, times[static_cast<std::size_t>(rows)]))
+      break;  // diverged: nothing non-finite reaches the trace
 
     const Eigen::AngleAxisd rot_err(R_desired * R.transpose());
     detail::fill_row(result.trace[static_cast<std::size_t>(rows++)], t, theta, out, x, rd,
@@ -164,15 +152,15 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
       stats.max_actuator_force_ratio = std::max(stats.max_actuator_force_ratio, physics.max_servo_force_ratio());
     }
     if (!physics.qpos().allFinite()) {  // the simulation blew up: end as diverged
-      worst = Status::diverged;
-      ++counts[static_cast<int>(Status::diverged)];
+      tally.worst = Status::diverged;
+      ++tally.counts[static_cast<int>(Status::diverged)];
       break;
     }
   }
   result.trace.resize(static_cast<std::size_t>(rows));
   times.resize(static_cast<std::size_t>(rows));
   stats.mean_flange_error_m = flange_err_n > 0 ? flange_err_sum / static_cast<double>(flange_err_n) : 0.0;
-  result.summary = detail::summarise(sc, solver_name, model, result.trace, times, worst, counts);
+  result.summary = detail::summarise(sc, solver_name, model, result.trace, times, tally.worst, tally.counts);
   return result;
 }
 
