@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace ikb::test {
@@ -22,6 +24,20 @@ inline CliResult ikbench(const std::string& args, const std::string& env = "") {
   while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// scenarios/figure8.yaml with its model paths made absolute and `duration` replaced, so that a
+// copy written anywhere runs (short) as the paper's scenario.
+inline std::string paper_scenario_text(const std::string& duration) {
+  std::ifstream in(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  const std::string rel = "../models/";
+  for (auto pos = s.find(rel); pos != std::string::npos; pos = s.find(rel))
+    s.replace(pos, rel.size(), IKB_MODELS_DIR "/");
+  s.replace(s.find("duration: 60"), 12, "duration: " + duration);
+  return s;
 }
 
 }  // namespace ikb::test

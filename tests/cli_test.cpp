@@ -25,15 +25,7 @@ fs::path temp_dir(const std::string& name) {
 }
 
 std::string scenario_text(const std::string& extra = "") {
-  std::ifstream in(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
-  const std::string rel = "../models/";
-  for (auto pos = s.find(rel); pos != std::string::npos; pos = s.find(rel))
-    s.replace(pos, rel.size(), IKB_MODELS_DIR "/");
-  s.replace(s.find("duration: 60"), 12, "duration: 0.5");
-  return s + extra;
+  return ikb::test::paper_scenario_text("0.5") + extra;
 }
 
 TEST(Cli, HelpExplainsEveryOption) {

@@ -54,14 +54,7 @@ using ikb::test::ikbench;
 using Result = ikb::test::CliResult;
 
 fs::path tiny_scenario(const fs::path& dir) {
-  std::ifstream in(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
-  const std::string rel = "../models/";
-  for (auto pos = s.find(rel); pos != std::string::npos; pos = s.find(rel))
-    s.replace(pos, rel.size(), IKB_MODELS_DIR "/");
-  s.replace(s.find("duration: 60"), 12, "duration: 0.2");
+  const std::string s = ikb::test::paper_scenario_text("0.2");
   const fs::path file = dir / "s.yaml";
   std::ofstream(file) << s;
   return file;
