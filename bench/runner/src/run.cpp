@@ -111,15 +111,9 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   result.trace.resize(static_cast<std::size_t>(n_total));
   std::vector<std::int64_t> times(static_cast<std::size_t>(n_total));
 
-  Problem p;
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
   // eq. 20 minimises ½θ̈ᵀθ̈ at the acceleration level; eq. 5 uses the scenario's H
-  p.H = accel ? JointMat::Identity() : H_fixed;
-  p.dt = sc.dt;
-  p.q_lower = model.limits().lower;
-  p.q_upper = model.limits().upper;
-  p.J.resize(m, kDof);
-  p.rdot.resize(m);
+  Problem p = detail::loop_problem(sc, model, m, accel ? JointMat::Identity() : H_fixed);
   PositionJacobian Jp, Jr;
   JointMat M;
   JointVec theta = sc.initial_posture, qdot = JointVec::Zero(), out;

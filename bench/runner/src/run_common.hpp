@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "ikb/runner/run.hpp"
+#include "ikb/sim/robot_model.hpp"
 #include "ikb/solvers/solver.hpp"
 
 namespace ikb::detail {
@@ -37,6 +38,18 @@ class DesiredPath {
   Eigen::Vector3d r_start_, v_approach_;
   double t0_;
 };
+
+// The loop's problem before its first step: H, Δt, position limits, m task rows.
+inline Problem loop_problem(const Scenario& sc, const RobotModel& model, int m, const JointMat& H) {
+  Problem p;
+  p.H = H;
+  p.dt = sc.dt;
+  p.q_lower = model.limits().lower;
+  p.q_upper = model.limits().upper;
+  p.J.resize(m, kDof);
+  p.rdot.resize(m);
+  return p;
+}
 
 // Step statuses of a run: the worst one seen and how many of each.
 struct StatusTally {

@@ -41,14 +41,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
   result.trace.resize(static_cast<std::size_t>(n.total));
   std::vector<std::int64_t> times(static_cast<std::size_t>(n.total));
 
-  Problem p;
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
-  p.H = H_fixed;
-  p.dt = sc.dt;
-  p.q_lower = model.limits().lower;
-  p.q_upper = model.limits().upper;
-  p.J.resize(m, kDof);
-  p.rdot.resize(m);
+  Problem p = detail::loop_problem(sc, model, m, H_fixed);
   PositionJacobian Jp, Jr;
   JointMat M, M_seen;
   JointVec out, tau_g, noise = JointVec::Zero();
