@@ -8,8 +8,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "ikb/sim/model_cache.hpp"
 #include "ikb/core/error.hpp"
+#include "ikb/core/version.hpp"
+#include "ikb/sim/model_cache.hpp"
 #include "ikb/render/render.hpp"
 #include "ikb/runner/metrics.hpp"
 #include "ikb/runner/output.hpp"
@@ -148,6 +149,7 @@ int list_command(bool params, bool trajectories) {
 int main(int argc, char** argv) {
   CLI::App app{"ikbench: benchmarks of inverse kinematics for redundant arms on MuJoCo"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("ikbench ") + ikb::kVersion);
 
   RunOptions run;
   auto* run_cmd = app.add_subcommand(
@@ -211,6 +213,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {  // bad command line: one line, exit 2 like any bad input
     std::fprintf(stderr, "ikbench: error: %s (see ikbench --help)\n", e.what());

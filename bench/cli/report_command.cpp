@@ -12,6 +12,8 @@
 // failure or SIGINT/SIGTERM the temporary folder is removed, so an existing DIR is left as it was.
 #include "report_command.hpp"
 
+#include "ikb/core/version.hpp"
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -255,7 +257,7 @@ int report_command(const ReportOptions& o) {
     }
     m += "  },\n  \"jobs\": " + std::to_string(jobs) + ",\n";
     m += "  \"video\": " + std::string(o.video ? "true" : "false") + ",\n";
-    m += "  \"ikbench_version\": " + json_string(IKB_VERSION) + "\n}\n";
+    m += "  \"ikbench_version\": " + json_string(ikb::kVersion) + "\n}\n";
     write_file_atomic(data / "manifest.json", m);
   }
 
