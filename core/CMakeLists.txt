@@ -3,6 +3,6 @@
 add_library(ikb_core src/bounds.cpp src/param_spec.cpp)
 add_library(ikb::core ALIAS ikb_core)
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ikb/core/version.hpp @ONLY)
-target_include_directories(ikb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_include_directories(ikb_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_core PUBLIC Eigen3::Eigen PRIVATE ikb::options)

@@ -1,5 +1,6 @@
 # ikb::sim — the thin MuJoCo layer: model, per-run data, kinematics, Jacobians, inertia.
 add_library(ikb_sim src/chain_kinematics.cpp src/model_cache.cpp src/robot_model.cpp src/robot_data.cpp)
 add_library(ikb::sim ALIAS ikb_sim)
-target_include_directories(ikb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ikb_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_sim PUBLIC ikb::core mujoco::mujoco Eigen3::Eigen PRIVATE ikb::options)

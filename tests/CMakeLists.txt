@@ -6,7 +6,6 @@ include(GoogleTest)
 # orocos_kdl, kdl_parser and urdfdom are found in the top-level CMakeLists.txt.
 
 add_executable(ikb_tests
-  alloc_counter.cpp
   bounds_test.cpp
   contract_test.cpp
   pdnn_test.cpp
@@ -25,7 +24,7 @@ add_executable(ikb_tests
   kdl_peers_test.cpp)
 target_include_directories(ikb_tests SYSTEM PRIVATE
   ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ikb_tests PRIVATE ikb::runner ikb::trajectories ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco
+target_link_libraries(ikb_tests PRIVATE ikb::contract ikb::runner ikb::trajectories ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco
   ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} yaml-cpp GTest::gtest_main ikb::options)
 target_compile_definitions(ikb_tests PRIVATE
   IKB_SOURCE_DIR="${IKB_SOURCE_DIR}"
@@ -89,3 +88,11 @@ set_tests_properties(fuzz.regressions PROPERTIES LABELS bad_inputs TIMEOUT 300)
 add_test(NAME faults.output_folders COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/tests/faults/run_faults.py
   --ikbench $<TARGET_FILE:ikbench>)
 set_tests_properties(faults.output_folders PROPERTIES LABELS faults TIMEOUT 600)
+
+# Plug-ins: the broken one against check-solver, the refused ones against the loader.
+add_subdirectory(plugins)
+# The installed package: examples/my_solver built against a temporary prefix only, then
+# check-solver and a short run with its plug-in from the prefix's binary.
+add_test(NAME install.example COMMAND bash ${IKB_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR}
+  ${IKB_SOURCE_DIR})
+set_tests_properties(install.example PROPERTIES LABELS install TIMEOUT 600)

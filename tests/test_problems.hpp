@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "ikb/contract/kkt.hpp"
 #include "ikb/core/bounds.hpp"
 #include "ikb/solvers/problem.hpp"
 
@@ -23,22 +24,7 @@ inline JointVec random_posture(const JointLimits& limits, std::mt19937_64& rng) 
   return q;
 }
 
-// KKT residual of min ½θ̇ᵀHθ̇ s.t. Jθ̇ = ṙ, ξ⁻ ≤ θ̇ ≤ ξ⁺ at (θ̇, λ), λ the multiplier of the
-// equality (Lagrangian ½θ̇ᵀHθ̇ − λᵀ(Jθ̇ − ṙ)): the largest violation of the equality, of the
-// bounds, and of stationarity g = Hθ̇ − Jᵀλ = μ⁻ − μ⁺ (0 on free joints, ≥ 0 at ξ⁻, ≤ 0 at ξ⁺).
-inline double kkt_residual(const Problem& p, const JointVec& x, const TaskVec& lambda) {
-  double r = (p.J * x - p.rdot).cwiseAbs().maxCoeff();
-  r = std::max(r, (p.lower - x).cwiseMax(0.0).maxCoeff());
-  r = std::max(r, (x - p.upper).cwiseMax(0.0).maxCoeff());
-  const JointVec g = p.H * x - p.J.transpose() * lambda;
-  const double tol = 1e-9;
-  for (int i = 0; i < p.dof(); ++i) {
-    if (x(i) <= p.lower(i) + tol) r = std::max(r, -g(i));
-    else if (x(i) >= p.upper(i) - tol) r = std::max(r, g(i));
-    else r = std::max(r, std::abs(g(i)));
-  }
-  return r;
-}
+using contract::kkt_residual;  // bench/contract: the contract suite's KKT check uses it too
 
 inline Problem random_problem(std::mt19937_64& rng, int m = 3, double active_share = 0.5) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.1, 1.0), share(0.0, 1.0);

@@ -12,7 +12,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "alloc_counter.hpp"
+#include "ikb/contract/alloc_counter.hpp"
 #include "ikb/trajectories/trajectory.hpp"
 
 namespace ikb {
@@ -83,12 +83,12 @@ TEST_P(EveryTrajectory, PeriodIsPositiveAndPeriodicTypesCloseAfterOne) {
 TEST_P(EveryTrajectory, AtAllocatesNothing) {
   const auto traj = make(GetParam()->type);
   Vector3d p, v, a, sum = Vector3d::Zero();
-  test::alloc_counter_start();
+  contract::alloc_counter_start();
   for (int j = 0; j < 1000; ++j) {
     traj->at(j * 0.013, p, v, a);
     sum += p + v + a;
   }
-  EXPECT_EQ(test::alloc_counter_stop(), 0u);
+  EXPECT_EQ(contract::alloc_counter_stop(), 0u);
   EXPECT_TRUE(sum.allFinite());
 }
 

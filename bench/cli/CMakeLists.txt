@@ -1,5 +1,14 @@
 # ikbench — the command-line interface.
-add_executable(ikbench main.cpp report_command.cpp)
-target_link_libraries(ikbench PRIVATE ikb::runner ikb::render CLI11::CLI11 ikb::options)
-# `ikbench report` finds scenarios/ and scripts/report.py in the source tree.
+add_executable(ikbench main.cpp check_solver_command.cpp data_dir.cpp plugin_option.cpp report_command.cpp)
+target_link_libraries(ikbench PRIVATE ikb::runner ikb::contract CLI11::CLI11 ikb::options)
+if(IKB_WITH_RENDER)  # `ikbench render` and the report's stills
+  target_link_libraries(ikbench PRIVATE ikb::render)
+else()  # the same declarations, each refusing with one line
+  target_sources(ikbench PRIVATE render_unavailable.cpp)
+  target_include_directories(ikbench PRIVATE ${IKB_SOURCE_DIR}/bench/render/include)
+endif()
+# Plug-ins link nothing of ikbench: they call the binary's own functions (ParamSet, ...), so the
+# binary exports its symbols (-rdynamic).
+set_target_properties(ikbench PROPERTIES ENABLE_EXPORTS ON)
+# Models, scenarios and scripts: PREFIX/share/ikbench when installed, else the source tree.
 target_compile_definitions(ikbench PRIVATE IKB_SOURCE_DIR="${IKB_SOURCE_DIR}")

@@ -23,6 +23,8 @@
 #include "ikb/runner/table.hpp"
 #include "ikb/sim/robot_model.hpp"
 #include "ikb/runner/registry.hpp"
+#include "check_solver_command.hpp"
+#include "plugin_option.hpp"
 #include "report_command.hpp"
 
 namespace {
@@ -208,6 +210,20 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, 1024u));
   report_cmd->add_flag("--video", report.video, "Also render an MP4 per solver (needs ffmpeg)");
 
+  ikb::cli::CheckSolverOptions check;
+  auto* check_cmd = app.add_subcommand(
+      "check-solver", "Run the solver contract (task met, bounds, singular J, determinism, heap "
+                      "allocations, KKT vs qp-exact, time per step beside dls and qp-exact) on one "
+                      "solver and print the table; exit 0 if every check passes, 1 if one fails");
+  check_cmd->add_option("solver", check.solver, "Solver name (see `ikbench list`)")->required();
+  check_cmd->add_option("--scenario", check.scenario,
+                        "Take the solver's parameters (solver_params:) and the 7-joint arm from this scenario "
+                        "(default: declared defaults, the KUKA LWR)");
+
+  std::vector<std::string> plugins;
+  for (auto* sub : {run_cmd, sweep_cmd, report_cmd, render_cmd, list_cmd, check_cmd})
+    ikb::cli::add_plugin_option(*sub, plugins);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -221,12 +237,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    ikb::cli::load_plugins(plugins);
     if (*run_cmd) return run_command(run);
     if (*list_cmd) return list_command(list_params, list_trajectories);
     if (*schema_cmd) return std::fputs(ikb::metrics_schema_json().c_str(), stdout) < 0 ? 1 : 0;
     if (*sweep_cmd) return sweep_command(sweep);
     if (*render_cmd) return render_command(render);
     if (*report_cmd) return ikb::cli::report_command(report);
+    if (*check_cmd) return ikb::cli::check_solver_command(check);
   } catch (const ikb::InputError& e) {
     std::fprintf(stderr, "ikbench: error: %s\n", e.what());
     return 2;

@@ -34,10 +34,12 @@
 #include <utility>
 #include <vector>
 
+#include "data_dir.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/core/error.hpp"
 #include "ikb/render/render.hpp"
 #include "ikb/runner/output.hpp"
+#include "ikb/runner/plugins.hpp"
 #include "ikb/runner/publish.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/scenario.hpp"
@@ -133,11 +135,30 @@ int run_script(const std::string& script, const fs::path& data, const fs::path& 
   return -1;
 }
 
+// The plug-ins' solvers join the all-solver sweep (Figs. 10 and 13): each gets the cases of the
+// sweep's first solver, under its own name, checked like any case.
+void add_plugin_solvers(Sweep& sw) {
+  const auto dim = static_cast<std::size_t>(std::find(sw.keys.begin(), sw.keys.end(), "solver") - sw.keys.begin());
+  if (dim == sw.keys.size() || sw.cases.empty()) return;
+  const std::string first = sw.cases.front().solver;
+  std::vector<SweepCase> added;
+  for (const auto& name : plugin_solver_names())
+    for (const auto& c : sw.cases) {
+      if (c.solver != first) continue;
+      SweepCase n = c;
+      n.solver = n.values[dim] = name;
+      n.scenario.solvers = {name};
+      n.scenario.validate();
+      added.push_back(std::move(n));
+    }
+  sw.cases.insert(sw.cases.end(), added.begin(), added.end());
+}
+
 }  // namespace
 
 int report_command(const ReportOptions& o) {
   const auto t_start = Clock::now();
-  const fs::path source = IKB_SOURCE_DIR;
+  const fs::path source = data_dir();
   const fs::path scenarios = source / "scenarios";
   const char* env_script = std::getenv("IKB_REPORT_SCRIPT");
   const std::string script =
@@ -149,6 +170,7 @@ int report_command(const ReportOptions& o) {
     throw InputError(std::string("report: ") + kPython + " not found (apt-get install python3 python3-matplotlib)");
   if (!fs::is_regular_file(script))
     throw InputError("report: plotting script " + script + " not found (set IKB_REPORT_SCRIPT to override)");
+  render::validate(render::RenderOptions{});  // the stills: refused here if built without the renderer
   if (o.video && render::find_ffmpeg().empty())
     throw InputError("report: --video: ffmpeg not found on PATH (apt-get install ffmpeg)");
 
@@ -172,6 +194,7 @@ int report_command(const ReportOptions& o) {
            stiff = load_scenario(f_stiff);
   std::vector<Sweep> sweeps;
   for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));
+  add_plugin_solvers(sweeps[1]);  // "solvers"
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
   model.site_id(kin.site);
   if (stiff.model != kin.model || lim.model != kin.model)

@@ -11,8 +11,8 @@ if(NOT IKB_BUILD_BENCHMARKS)
 endif()
 find_package(benchmark REQUIRED)
 add_executable(ikb_micro micro_main.cpp qp_sets.cpp qp_bench.cpp qp_exact_reference.cpp)
-# qp_bench.cpp reuses the tests' KKT residual (tests/test_problems.hpp)
+# qp_bench.cpp reuses the tests' problems (tests/test_problems.hpp) and the contract's KKT residual
 target_include_directories(ikb_micro PRIVATE ${IKB_SOURCE_DIR}/tests)
-target_link_libraries(ikb_micro PRIVATE ikb::micro_recorder ikb::kdl_peers ikb::runner
+target_link_libraries(ikb_micro PRIVATE ikb::contract ikb::micro_recorder ikb::kdl_peers ikb::runner
   benchmark::benchmark ikb::options)
 target_compile_definitions(ikb_micro PRIVATE IKB_SOURCE_DIR="${IKB_SOURCE_DIR}")

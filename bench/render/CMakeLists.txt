@@ -1,7 +1,5 @@
 # ikb::render — off-screen renders (OSMesa) of a run: PNG frames, a still, an MP4 through ffmpeg.
-find_library(OSMESA_LIBRARY OSMesa REQUIRED)
-find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-find_package(ZLIB REQUIRED)
+# OSMesa and zlib are found in the top-level CMakeLists.txt (IKB_WITH_RENDER).
 add_library(ikb_render src/png.cpp src/renderer.cpp src/render_run.cpp)
 add_library(ikb::render ALIAS ikb_render)
 target_include_directories(ikb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

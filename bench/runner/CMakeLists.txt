@@ -6,6 +6,7 @@ add_library(ikb_runner
   src/publish.cpp
   src/output.cpp
   src/param_yaml.cpp
+  src/plugins.cpp
   src/registry.cpp
   src/run.cpp
   src/run_checks.cpp
@@ -16,6 +17,11 @@ add_library(ikb_runner
   src/table.cpp
   src/yaml_load.cpp)
 add_library(ikb::runner ALIAS ikb_runner)
-target_include_directories(ikb_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ikb_runner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_runner PUBLIC ikb::sim ikb::solvers ikb::trajectories
-  PRIVATE ikb::kdl_peers yaml-cpp ikb::options)
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS} ikb::options)
+if(IKB_WITH_KDL)  # the registry lists the KDL peers
+  target_link_libraries(ikb_runner PRIVATE ikb::kdl_peers)
+  target_compile_definitions(ikb_runner PRIVATE IKB_WITH_KDL=1)
+endif()

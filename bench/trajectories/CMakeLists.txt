@@ -4,5 +4,6 @@
 file(GLOB ikb_trajectory_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(ikb_trajectories ${ikb_trajectory_sources})
 add_library(ikb::trajectories ALIAS ikb_trajectories)
-target_include_directories(ikb_trajectories PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ikb_trajectories PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_trajectories PUBLIC ikb::core Eigen3::Eigen PRIVATE ikb::options)

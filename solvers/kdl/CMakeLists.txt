@@ -3,7 +3,8 @@
 # orocos_kdl, kdl_parser and urdfdom are in the top-level CMakeLists.txt (tests use them too).
 add_library(ikb_kdl_peers src/kdl_peers.cpp)
 add_library(ikb::kdl_peers ALIAS ikb_kdl_peers)
-target_include_directories(ikb_kdl_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ikb_kdl_peers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_include_directories(ikb_kdl_peers SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS}
   PRIVATE ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 # The public header names KDL::Chain, KDL::JntArray and KDL::Twist: orocos-kdl is PUBLIC.

@@ -128,7 +128,9 @@ const SolverEntry& qp_pdnn_entry() {
         p.integrator = ps.text("integrator") == "rk4" ? Integrator::rk4 : Integrator::euler;
         p.dual_bound = ps.number("dual_bound");
         return std::make_unique<QpPdnn>(p);
-      }};
+      },
+      /*check=*/nullptr,
+      /*settle_calls=*/100000};  // 100 s of network time at Δt = 1 ms: the fixed point
   return e;
 }
 

@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "ikb/core/error.hpp"
+#if IKB_WITH_KDL
 #include "ikb/kdl/kdl_peers.hpp"
+#endif
 #include "ikb/runner/scenario.hpp"
 
 namespace ikb {
@@ -17,15 +19,25 @@ std::string join_names(bool (*keep)(const SolverEntry&)) {
   return out;
 }
 
+// The in-house entries, the KDL peers, then what plug-ins add (set up before any run starts).
+std::vector<const SolverEntry*>& catalog() {
+  static std::vector<const SolverEntry*> all = [] {
+    std::vector<const SolverEntry*> v(builtin_solvers().begin(), builtin_solvers().end());
+#if IKB_WITH_KDL
+    v.insert(v.end(), kdl_solvers().begin(), kdl_solvers().end());
+#endif
+    return v;
+  }();
+  return all;
+}
+
 }  // namespace
 
-std::span<const SolverEntry* const> solver_catalog() {
-  static const std::vector<const SolverEntry*> catalog = [] {
-    std::vector<const SolverEntry*> all(builtin_solvers().begin(), builtin_solvers().end());
-    all.insert(all.end(), kdl_solvers().begin(), kdl_solvers().end());
-    return all;
-  }();
-  return catalog;
+std::span<const SolverEntry* const> solver_catalog() { return catalog(); }
+
+void add_solver(const SolverEntry& entry) {
+  if (find_solver(entry.name)) throw InputError("solver '" + entry.name + "' is already defined");
+  catalog().push_back(&entry);
 }
 
 const SolverEntry* find_solver(std::string_view name) {

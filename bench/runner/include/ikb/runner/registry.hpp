@@ -1,8 +1,8 @@
 #pragma once
 // Solvers by name: what `ikbench list` prints and what scenarios and --solver select. The
-// catalog is the in-house entries (solvers/src/solver_list.hpp), then the KDL peers; each entry
-// is written beside its solver (ikb/solvers/solver_entry.hpp). Lives in the runner because it
-// joins the two libraries.
+// catalog is the in-house entries (solvers/src/solver_list.hpp), then the KDL peers, then the
+// solvers of plug-ins (ikb/runner/plugins.hpp); each entry is written beside its solver
+// (ikb/solvers/solver_entry.hpp). Lives in the runner because it joins the libraries.
 #include <memory>
 #include <span>
 #include <string>
@@ -15,6 +15,9 @@ namespace ikb {
 struct Scenario;
 
 std::span<const SolverEntry* const> solver_catalog();
+// Appends an entry (a plug-in's; load_plugin checks it first). Not thread-safe: call before any
+// run starts. Throws InputError for a name the catalog has.
+void add_solver(const SolverEntry& entry);
 // nullptr for an unknown name.
 const SolverEntry* find_solver(std::string_view name);
 // The catalog entry of a solver; throws InputError naming the valid ones for an unknown name.

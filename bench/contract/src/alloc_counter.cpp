@@ -1,6 +1,6 @@
-// Counting every heap allocation of the test binary: glibc's malloc family is interposed here
+// Counting every heap allocation of the program: glibc's malloc family is interposed here
 // (operator new, Eigen's aligned_malloc and C code all end in it) and forwards to __libc_*.
-#include "alloc_counter.hpp"
+#include "ikb/contract/alloc_counter.hpp"
 
 #include <cerrno>
 #include <cstddef>
@@ -20,7 +20,7 @@ inline void seen() {
 }
 }  // namespace
 
-namespace ikb::test {
+namespace ikb::contract {
 void alloc_counter_start() {
   count = 0;
   counting = true;
@@ -29,7 +29,7 @@ std::size_t alloc_counter_stop() {
   counting = false;
   return count;
 }
-}  // namespace ikb::test
+}  // namespace ikb::contract
 
 extern "C" {
 void* malloc(std::size_t n) {

@@ -1,0 +1,97 @@
+#pragma once
+// The solver contract: the checks every solver must pass, built-in or plug-in. The gtest suite
+// (tests/contract_test.cpp) runs them on every catalog solver and `ikbench check-solver NAME`
+// runs them on one and prints the table: one code for both. Problems are made from the paper's
+// 7-joint KUKA LWR's own kinematics (MuJoCo), seeded, so every figure is reproducible.
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ikb/core/param_spec.hpp"
+#include "ikb/sim/robot_data.hpp"
+#include "ikb/sim/robot_model.hpp"
+#include "ikb/solvers/solver_entry.hpp"
+
+namespace ikb::contract {
+
+enum class Outcome { pass, fail, skip, info };
+
+struct Check {
+  std::string name;       // "task (position)", "bounds", ...
+  Outcome outcome = Outcome::pass;
+  std::string figure;     // what was measured ("worst miss 3.1e-15")
+  std::string threshold;  // what passes ("< 1e-06"), or why it was skipped
+};
+
+// The solver under test: its entry, checked parameter values and robot facts. make() builds a
+// fresh instance (the determinism check compares two).
+struct Subject {
+  const SolverEntry* entry = nullptr;
+  ParamSet params;
+  SolverContext context;
+  std::unique_ptr<Solver> make() const { return entry->make(params, context); }
+};
+// The entry with its declared defaults (the scenario loader's ParamSet for an empty section).
+Subject default_subject(const SolverEntry& entry, const SolverContext& context);
+
+// The problems a run would build on the arm of `scene` (a 7-joint MJCF: the paper's H).
+class RobotProblems {
+ public:
+  explicit RobotProblems(const std::string& scene);
+  // At θ with commanded velocity v (position task, m = 3), or the pose with angular velocity w.
+  Problem at(const JointVec& theta, const Eigen::Vector3d& v, bool pose = false,
+             const Eigen::Vector3d& w = Eigen::Vector3d::Zero());
+  // A posture inside 70 % of each range with σ_min(J) > 0.15 (far from singularities).
+  JointVec regular_posture(std::mt19937_64& rng);
+  // A posture anywhere within 99 % of each range (near the limits too).
+  JointVec any_posture(std::mt19937_64& rng) const;
+  int dof() const { return model_.dof(); }
+  const RobotModel& model() const { return model_; }
+
+ private:
+  RobotModel model_;
+  RobotData data_;
+  int ee_;
+};
+
+// One control step as the contract's task checks count it: reset, then entry.settle_calls
+// solve() calls on the same problem.
+StepResult settled_step(const SolverEntry& entry, Solver& s, const Problem& p, JointVec& qdot);
+
+// Jθ̇ ≈ ṙ on 100 random regular problems: relative miss < 1e-6 (exact), < 0.05 (damped), or
+// Jθ̇·ṙ > 0 (descent).
+Check task_position(const Subject& s, RobotProblems& robot);
+// The same for the 6-D pose task on 30 problems with cond(J) < 10 (those with an active bound
+// not counted; damped: < 0.1).
+Check task_pose(const Subject& s, RobotProblems& robot);
+// Solvers whose entry says takes_bounds: ξ⁻ − 1e-12 ≤ θ̇ ≤ ξ⁺ + 1e-12 on 200 problems near the
+// limits with often infeasible ṙ (skipped otherwise: the runner clamps θ instead).
+Check bounds(const Subject& s, RobotProblems& robot);
+// At θ = 0 (stretched out, J loses rank): θ̇ finite and |θ̇|∞ < 100 rad/s, or `diverged` reported.
+Check singular(const Subject& s, RobotProblems& robot);
+// The same 40-step sequence three times: a fresh instance, again after reset(), a second fresh
+// instance; every θ̇ bit-identical.
+Check determinism(const Subject& s, RobotProblems& robot);
+// Heap allocations in 20 steps after a warm-up pass over them: 0.
+Check allocations(const Subject& s, RobotProblems& robot);
+// Solvers whose entry says solves_qp: θ̇ within 1e-6 rad/s of qp-exact's minimiser and its KKT
+// residual (with qp-exact's multiplier) < 1e-6, on 40 problems qp-exact solves.
+Check kkt(const Subject& s, RobotProblems& robot);
+
+struct StepTiming {
+  std::string solver;
+  double median_ns = 0, p99_ns = 0;
+};
+// Wall time per solve() on a 1000-step smooth joint path, the subject, dls and qp-exact in
+// turns of the same loop (`rounds` passes each): median and p99.
+std::vector<StepTiming> step_times(const Subject& s, RobotProblems& robot, int rounds = 5);
+
+// Every check in table order, then the timing row (outcome info).
+std::vector<Check> run_contract(const Subject& s, RobotProblems& robot);
+// The table check-solver prints: check, result, measured, threshold.
+std::string contract_table(const std::vector<Check>& checks);
+bool passed(const std::vector<Check>& checks);
+const char* outcome_name(Outcome o);
+
+}  // namespace ikb::contract

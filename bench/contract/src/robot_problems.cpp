@@ -1,0 +1,54 @@
+// The contract's problems: what the runner's step builder would make on the paper's arm.
+#include <Eigen/Dense>
+
+#include "ikb/contract/contract.hpp"
+#include "ikb/core/bounds.hpp"
+#include "ikb/core/error.hpp"
+
+namespace ikb::contract {
+
+RobotProblems::RobotProblems(const std::string& scene) : model_(scene), data_(model_), ee_(model_.site_id("ee")) {
+  if (model_.dof() != 7)
+    throw InputError(scene + ": the contract's problems use the paper's 7-joint arm (H of eq. 5), got " +
+                     std::to_string(model_.dof()) + " joints");
+}
+
+Problem RobotProblems::at(const JointVec& theta, const Eigen::Vector3d& v, bool pose, const Eigen::Vector3d& w) {
+  const int n = dof(), m = pose ? 6 : 3;
+  data_.set_positions(theta);
+  PositionJacobian Jp, Jr;
+  data_.site_jacobian(ee_, Jp, Jr);
+  Problem p(n, m);
+  p.J.topRows<3>() = Jp;
+  p.rdot.head<3>() = v;
+  if (pose) {
+    p.J.bottomRows<3>() = Jr;
+    p.rdot.tail<3>() = w;
+  }
+  p.H = (JointVec(n) << 1, 1, 1, 1, 0.1, 0.1, 0.1).finished().asDiagonal();  // eq. 5, the paper's
+  p.theta = theta;
+  p.q_lower = model_.limits().lower;
+  p.q_upper = model_.limits().upper;
+  velocity_bounds(theta, model_.limits(), 25.0, p.lower, p.upper);  // eq. 10, μ_p = 25 /s
+  return p;
+}
+
+JointVec RobotProblems::regular_posture(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-0.7, 0.7);
+  for (;;) {
+    JointVec q(dof());
+    for (int i = 0; i < dof(); ++i) q(i) = u(rng) * model_.limits().upper(i);
+    const Problem p = at(q, Eigen::Vector3d::Zero());
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd{Eigen::MatrixXd(p.J)};
+    if (svd.singularValues().minCoeff() > 0.15) return q;
+  }
+}
+
+JointVec RobotProblems::any_posture(std::mt19937_64& rng) const {
+  std::uniform_real_distribution<double> u(-0.99, 0.99);
+  JointVec q(dof());
+  for (int i = 0; i < dof(); ++i) q(i) = u(rng) * model_.limits().upper(i);
+  return q;
+}
+
+}  // namespace ikb::contract

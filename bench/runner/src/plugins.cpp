@@ -1,0 +1,101 @@
+#include "ikb/runner/plugins.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <utility>
+
+#include "ikb/core/error.hpp"
+#include "ikb/core/version.hpp"
+#include "ikb/runner/registry.hpp"
+#include "ikb/solvers/plugin.hpp"
+
+namespace ikb {
+namespace {
+
+std::vector<std::string>& names() {
+  static std::vector<std::string> n;
+  return n;
+}
+
+struct Collector final : PluginRegistry {
+  std::vector<const SolverEntry*> entries;
+  void add(const SolverEntry& e) override { entries.push_back(&e); }
+};
+
+// Closes the library unless release()d (on every refusal).
+struct Handle {
+  void* h;
+  ~Handle() {
+    if (h) dlclose(h);
+  }
+  void* release() { return std::exchange(h, nullptr); }
+};
+
+template <class Fn>
+Fn symbol(void* h, const char* name) {
+  return reinterpret_cast<Fn>(dlsym(h, name));
+}
+
+}  // namespace
+
+void load_plugin(const std::string& path) {
+  auto fail = [&](const std::string& what) { throw InputError("--plugin " + path + ": " + what); };
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail("no such file");
+  // An absolute path: dlopen would otherwise search the library path for a bare name.
+  const std::string abs = std::filesystem::absolute(path).string();
+  Handle lib{dlopen(abs.c_str(), RTLD_NOW | RTLD_LOCAL)};
+  if (!lib.h) fail(std::string("cannot load: ") + dlerror());
+
+  const auto version = symbol<int (*)()>(lib.h, IKBENCH_PLUGIN_VERSION_SYMBOL);
+  if (!version)
+    fail("not an ikbench plug-in: no " IKBENCH_PLUGIN_VERSION_SYMBOL "() (declare one with IKBENCH_PLUGIN(fn) from "
+         "ikb/solvers/plugin.hpp)");
+  if (const int v = version(); v != kPluginInterfaceVersion)
+    fail("built against plug-in interface version " + std::to_string(v) + ", this ikbench " + kVersion + " has " +
+         std::to_string(kPluginInterfaceVersion) + ": rebuild it against this ikbench's headers");
+  const auto layout = symbol<std::uint64_t (*)()>(lib.h, IKBENCH_PLUGIN_LAYOUT_SYMBOL);
+  if (!layout) fail("no " IKBENCH_PLUGIN_LAYOUT_SYMBOL "() (declare the entry points with IKBENCH_PLUGIN(fn))");
+  if (layout() != plugin_layout())
+    fail("built with other type layouts (compiler flags such as -march, or another standard library) than this "
+         "ikbench: rebuild it with the flags of its ikbenchConfig.cmake");
+  const auto reg = symbol<void (*)(PluginRegistry*)>(lib.h, IKBENCH_PLUGIN_REGISTER_SYMBOL);
+  if (!reg) fail("no " IKBENCH_PLUGIN_REGISTER_SYMBOL "() (declare the entry points with IKBENCH_PLUGIN(fn))");
+
+  Collector c;
+  try {
+    reg(&c);
+  } catch (const std::exception& e) {
+    fail(std::string("registration failed: ") + e.what());
+  }
+  if (c.entries.empty()) fail("registers no solver");
+  std::vector<std::string> sections;
+  for (const auto* s : solver_catalog()) sections.push_back(s->section_name());
+  for (std::size_t i = 0; i < c.entries.size(); ++i) {
+    const SolverEntry& e = *c.entries[i];
+    if (e.name.empty()) fail("a solver entry has an empty name");
+    if (!e.make) fail("solver '" + e.name + "' has no factory (make)");
+    if (e.settle_calls < 1) fail("solver '" + e.name + "': settle_calls must be >= 1");
+    const bool twice = std::any_of(c.entries.begin(), c.entries.begin() + static_cast<std::ptrdiff_t>(i),
+                                   [&](const SolverEntry* o) { return o->name == e.name; });
+    if (twice || find_solver(e.name))
+      fail("solver '" + e.name + "' is already defined" + (twice ? " in this plug-in" : "") +
+           "; the catalog has: " + solver_names());
+    if (std::find(sections.begin(), sections.end(), e.section_name()) != sections.end())
+      fail("solver '" + e.name + "': solver_params section '" + e.section_name() + "' is already taken");
+    if (!e.section.empty() && find_solver(e.section))
+      fail("solver '" + e.name + "': section '" + e.section + "' is another solver's name");
+  }
+  // Sections may be shared within the plug-in (as the KDL peers share "kdl").
+  for (const auto* e : c.entries) {
+    add_solver(*e);
+    names().push_back(e->name);
+  }
+  lib.release();
+}
+
+const std::vector<std::string>& plugin_solver_names() { return names(); }
+
+}  // namespace ikb

@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Plug-ins through the real binary (ctest plugins.check_solver).
+
+check-solver fails each broken solver of tests/plugins/broken_plugin.cpp on exactly the check it
+breaks and passes the others; the loader refuses another interface version, a library without
+entry points, a missing file and a solver name defined twice, each with one line naming the
+plug-in and exit 2; a plug-in solver runs in `run` and `sweep` and takes `solver_params:`.
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+ap = argparse.ArgumentParser()
+for a in ("--ikbench", "--source", "--broken", "--wrong-version", "--no-entry"):
+    ap.add_argument(a, required=True)
+args = ap.parse_args()
+failures, passes = [], []
+
+
+def ikbench(*argv):
+    return subprocess.run([args.ikbench, *argv], capture_output=True, text=True, timeout=300)
+
+
+def expect(cond, what):
+    print(("ok    " if cond else "FAIL  ") + what)
+    (passes if cond else failures).append(what)
+
+
+def table(stdout):
+    """check name -> result, from check-solver's table (columns split by two spaces or more)."""
+    rows = {}
+    for line in stdout.splitlines()[2:]:
+        cells = [c for c in line.split("  ") if c.strip()]
+        if len(cells) >= 2 and cells[1].strip() in ("pass", "FAIL", "skip", "info"):
+            rows[cells[0].strip()] = cells[1].strip()
+    return rows
+
+
+CHECKS = ["task (position)", "task (pose)", "bounds", "singular J", "determinism, reset()",
+          "heap allocations", "KKT vs qp-exact", "time per step"]
+BREAKS = {"broken-bounds": "bounds", "broken-alloc": "heap allocations", "broken-nan": "singular J"}
+for solver, broken in BREAKS.items():
+    r = ikbench("check-solver", solver, "--plugin", args.broken)
+    rows = table(r.stdout)
+    expect(r.returncode == 1, "%s: check-solver exits 1 (got %d; %s)" % (solver, r.returncode, r.stderr.strip()))
+    expect(sorted(rows) == sorted(CHECKS), "%s: the table has every check (%s)" % (solver, sorted(rows)))
+    failed = sorted(k for k, v in rows.items() if v == "FAIL")
+    expect(failed == [broken], "%s: fails exactly '%s' (failed: %s)" % (solver, broken, failed))
+    expect(("FAIL: " + broken) in r.stdout, "%s: the last line names the failed check" % solver)
+
+# The same binary passes a built-in solver (exit 0), beside the plug-in.
+r = ikbench("check-solver", "dls", "--plugin", args.broken)
+expect(r.returncode == 0 and "dls: pass" in r.stdout, "dls passes (exit %d)" % r.returncode)
+
+
+def refused(argv, words, what):
+    r = ikbench(*argv)
+    lines = r.stderr.strip().splitlines()
+    ok = (r.returncode == 2 and len(lines) == 1 and all(w in lines[0] for w in words))
+    expect(ok, "%s: exit 2, one line with %s (exit %d: %r)" % (what, words, r.returncode, r.stderr.strip()))
+
+
+refused(["list", "--plugin", args.wrong_version], [args.wrong_version, "interface version 2", "has 1"],
+        "another interface version")
+refused(["list", "--plugin", args.no_entry], [args.no_entry, "not an ikbench plug-in"], "no entry point")
+refused(["list", "--plugin", args.broken, "--plugin", args.broken], ["broken-bounds", "already defined"],
+        "a solver defined twice")
+refused(["run", os.path.join(args.source, "scenarios", "figure8.yaml"), "--plugin", "no/such.so"],
+        ["no/such.so", "no such file"], "a missing file")
+
+r = ikbench("list", "--params", "--plugin", args.broken)
+expect(r.returncode == 0 and all(s in r.stdout for s in BREAKS) and "scale" in r.stdout,
+       "list shows the plug-in's solvers and their parameters")
+
+with tempfile.TemporaryDirectory() as tmp:
+    base = os.path.join(args.source, "scenarios", "figure8.yaml")
+    scen = os.path.join(tmp, "short.yaml")
+    with open(scen, "w") as f:
+        f.write("extends: %s\nduration: 0.5\nsolver_params:\n  broken-alloc:\n    scale: 1\n" % base)
+    r = ikbench("run", scen, "--plugin", args.broken, "--solver", "broken-alloc", "--solver", "dls",
+                "--out", os.path.join(tmp, "run"))
+    summary = os.path.join(tmp, "run", "broken-alloc", "summary.json")
+    expect(r.returncode == 0 and os.path.exists(summary), "run: the plug-in solver runs (exit %d: %s)"
+           % (r.returncode, r.stderr.strip()[-300:]))
+
+    bad = os.path.join(tmp, "bad.yaml")
+    with open(bad, "w") as f:
+        f.write("extends: %s\nduration: 0.5\nsolver_params:\n  broken-alloc:\n    scale: -1\n" % base)
+    refused(["run", bad, "--plugin", args.broken, "--solver", "broken-alloc"],
+            ["bad.yaml:5", "solver_params.broken-alloc.scale", "(0, 10]"], "a plug-in parameter out of its declared range")
+
+    sweep = os.path.join(tmp, "sweep.yaml")
+    with open(sweep, "w") as f:
+        f.write("scenario: %s\ngrid:\n  solver: [broken-bounds, dls]\n  solver_params.broken-bounds.scale: [1, 0.5]\n"
+                % scen)
+    r = ikbench("sweep", sweep, "--plugin", args.broken, "--jobs", "1", "--out", os.path.join(tmp, "sweep"))
+    path = os.path.join(tmp, "sweep", "sweep.csv")
+    rows = list(csv.DictReader(open(path))) if os.path.exists(path) else []
+    expect(r.returncode == 0 and [x["solver"] for x in rows].count("broken-bounds") == 2,
+           "sweep: the plug-in solver's cases run (exit %d: %s)" % (r.returncode, r.stderr.strip()[-300:]))
+
+print("%d passed, %d failed" % (len(passes), len(failures)))
+sys.exit(1 if failures else 0)
