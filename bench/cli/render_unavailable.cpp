@@ -8,8 +8,9 @@ namespace ikb::render {
 
 namespace {
 [[noreturn]] void unavailable() {
-  throw InputError("this ikbench was built without the renderer (IKB_WITH_RENDER off: OSMesa or zlib was "
-                   "not found at configure; apt-get install libosmesa6-dev zlib1g-dev and rebuild)");
+  throw InputError("this ikbench was built without the renderer (IKB_WITH_RENDER was off at configure, by "
+                   "choice or because OSMesa or zlib was missing: apt-get install libosmesa6-dev zlib1g-dev, "
+                   "reconfigure and rebuild)");
 }
 }  // namespace
 

@@ -4,7 +4,8 @@
 //   DIR/data/dynamic_stiff/qp-pdnn/{trace.csv,summary.json} figure8_robot.yaml (stiff ideal servo)
 //   DIR/data/limit/<solver>/{trace.csv,summary.json}       figure8_limit.yaml, qp-pdnn and dls
 //   DIR/data/{sweep_k,solvers,gamma_mu,dt,lag,steps_dt,posture}/{sweep.csv,sweep_timing.csv}
-//                                                          scenarios/report/*.yaml
+//                                                          scenarios/report/*.yaml (solvers/: plus
+//                                                          the --plugin solvers, Figs. 10 and 13)
 //   DIR/data/renders/<solver>/still.png (+ <solver>.mp4 with --video)
 //   DIR/data/manifest.json                                 paths relative to the source tree
 // Everything (the script's report.md and figures included) is built in a temporary folder beside

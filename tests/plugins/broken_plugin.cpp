@@ -13,6 +13,7 @@
 
 #include "ikb/solvers/plugin.hpp"
 
+#if !defined(IKB_TEST_WRONG_VERSION) && !defined(IKB_TEST_NO_ENTRY)  // the refused ones: no solver
 namespace {
 
 enum class Breaks { bounds, alloc, nan };
@@ -51,7 +52,7 @@ const ikb::SolverEntry& entry(const char* name, const char* what, bool takes_bou
   return e;
 }
 
-[[maybe_unused]] void register_broken(ikb::PluginRegistry& r) {
+void register_broken(ikb::PluginRegistry& r) {
   r.add(entry<Breaks::bounds>("broken-bounds", "minimum-norm θ̇ that claims to honour ξ± and does not", true));
   r.add(entry<Breaks::alloc>("broken-alloc", "minimum-norm θ̇ with a heap allocation per step", false));
   r.add(entry<Breaks::nan>("broken-nan", "minimum-norm θ̇, NaN at a singular J", false));
@@ -59,16 +60,15 @@ const ikb::SolverEntry& entry(const char* name, const char* what, bool takes_bou
 
 }  // namespace
 
-#if defined(IKB_TEST_WRONG_VERSION)
+IKBENCH_PLUGIN(register_broken)
+#elif defined(IKB_TEST_WRONG_VERSION)
 extern "C" __attribute__((visibility("default"))) int ikbench_plugin_interface_version() {
   return ikb::kPluginInterfaceVersion + 1;
 }
 extern "C" __attribute__((visibility("default"))) void ikbench_plugin_register(ikb::PluginRegistry*) {
   __builtin_trap();  // must never be called: the version is checked first
 }
-#elif !defined(IKB_TEST_NO_ENTRY)
-IKBENCH_PLUGIN(register_broken)
 #else
 // No entry point: a shared library that is not an ikbench plug-in.
-extern "C" __attribute__((visibility("default"))) void* not_a_plugin() { return reinterpret_cast<void*>(&register_broken); }
+extern "C" __attribute__((visibility("default"))) int not_a_plugin() { return 0; }
 #endif
