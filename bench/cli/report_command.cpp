@@ -194,8 +194,10 @@ int report_command(const ReportOptions& o) {
   Scenario kin = load_scenario(f_kin), dyn = load_scenario(f_dyn), lim = load_scenario(f_lim),
            stiff = load_scenario(f_stiff);
   std::vector<Sweep> sweeps;
-  for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));
-  add_plugin_solvers(sweeps[1]);  // "solvers"
+  for (const auto& [name, file] : sweep_files) {
+    sweeps.push_back(load_sweep(file));
+    if (name == "solvers") add_plugin_solvers(sweeps.back());
+  }
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
   model.site_id(kin.site);
   if (stiff.model != kin.model || lim.model != kin.model)

@@ -3,7 +3,7 @@
 
 check-solver fails each broken solver of tests/plugins/broken_plugin.cpp on exactly the check it
 breaks and passes the others; the loader refuses another interface version, a library without
-entry points, a missing file and a solver name defined twice, each with one line naming the
+entry points, a file that is no shared library, a missing file and a solver name defined twice, each with one line naming the
 plug-in and exit 2; a plug-in solver runs in `run` and `sweep` and takes `solver_params:`.
 """
 import argparse
@@ -68,6 +68,8 @@ refused(["list", "--plugin", args.wrong_version], [args.wrong_version, "interfac
 refused(["list", "--plugin", args.no_entry], [args.no_entry, "not an ikbench plug-in"], "no entry point")
 refused(["list", "--plugin", args.broken, "--plugin", args.broken], ["broken-bounds", "already defined"],
         "a solver defined twice")
+not_elf = os.path.join(args.source, "scenarios", "figure8.yaml")
+refused(["list", "--plugin", not_elf], [not_elf, "cannot load"], "a file dlopen refuses")
 refused(["run", os.path.join(args.source, "scenarios", "figure8.yaml"), "--plugin", "no/such.so"],
         ["no/such.so", "no such file"], "a missing file")
 
