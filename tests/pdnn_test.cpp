@@ -9,19 +9,18 @@
 namespace ikb {
 namespace {
 
-TEST(QpPdnn, OneEulerStepIsEquation17WithTheExplicitMatrices) {
-  std::mt19937_64 rng(7);
-  Problem p = test::random_problem(rng);
+// Two Euler steps from u = 0 on p; the second checked against eqs. 13-19 written with dense
+// matrices.
+void expect_euler_step_is_equation_17(const Problem& p) {
   PdnnParams params;  // γ = 50, one Euler step
   QpPdnn net(params);
-  JointVec qdot(kLwrDof);
+  const int n = p.dof(), m = p.task_dim();
+  JointVec qdot(n);
   net.solve(p, qdot);  // from u = 0
-  // second step from the state u(Δt), checked against eqs. 13-19 written with dense matrices
   const JointVec x0 = net.primal();
   const TaskVec y0 = net.dual();
   net.solve(p, qdot);
 
-  const int n = kLwrDof, m = 3;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);  // eq. 13
   M.topLeftCorner(n, n) = p.H;
   M.topRightCorner(n, m) = -p.J.transpose();
@@ -36,8 +35,39 @@ TEST(QpPdnn, OneEulerStepIsEquation17WithTheExplicitMatrices) {
   const Eigen::VectorXd udot =
       50.0 * (Eigen::MatrixXd::Identity(n + m, n + m) + M.transpose()) * (proj - u);  // eq. 17
   const Eigen::VectorXd expected = u + p.dt * udot;  // eq. 19
-  EXPECT_LT((net.primal() - expected.head(n)).norm(), 1e-14);
-  EXPECT_LT((net.dual() - expected.tail(m)).norm(), 1e-14);
+  EXPECT_LT((net.primal() - expected.head(n)).norm(), 1e-14) << "n = " << n << ", m = " << m;
+  EXPECT_LT((net.dual() - expected.tail(m)).norm(), 1e-14) << "n = " << n << ", m = " << m;
+  EXPECT_EQ(net.primal().size(), n);
+}
+
+// p with n joints (the first min(n, 7) of a random 7-joint problem, more repeated), and with a
+// dense, non-symmetric H when `dense` (the network does not assume symmetry).
+Problem resized(const Problem& p7, int n, bool dense, std::mt19937_64& rng) {
+  Problem p(n, p7.task_dim());
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (int i = 0; i < n; ++i) {
+    p.J.col(i) = p7.J.col(i % 7);
+    p.lower(i) = p7.lower(i % 7);
+    p.upper(i) = p7.upper(i % 7);
+    p.H(i, i) = p7.H(i % 7, i % 7);
+  }
+  if (dense)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (i != j) p.H(i, j) = u(rng);
+  p.rdot = p7.rdot;
+  p.dt = p7.dt;
+  return p;
+}
+
+TEST(QpPdnn, OneEulerStepIsEquation17WithTheExplicitMatrices) {
+  std::mt19937_64 rng(7);
+  for (int m : {3, 6, 2})  // fixed-size paths (3, 6) and the run-time one
+    for (int n : {7, 6, 9})  // fixed-size paths (7, 6) and the run-time one
+      for (bool dense : {false, true}) {  // the diagonal-H path and the dense one
+        const Problem p7 = test::random_problem(rng, m);
+        expect_euler_step_is_equation_17(resized(p7, n, dense, rng));
+      }
 }
 
 TEST(QpPdnn, FixedPointSatisfiesTheKktConditionsOnRandomProblems) {

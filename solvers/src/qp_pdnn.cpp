@@ -1,5 +1,8 @@
 #include "ikb/solvers/qp_pdnn.hpp"
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <memory>
 
 #include "ikb/solvers/solver_entry.hpp"
@@ -8,9 +11,10 @@ namespace ikb {
 namespace {
 
 // Right-hand side of eq. 17 for any matrix types: fixed-size ones in the hot loop (m = 1..6,
-// n = 6 or 7), the dynamic-with-maximum ones for other n and for the public rhs().
-template <class HT, class JacT, class BoundT, class JointT, class TaskT>
-void network_rhs(const HT& H, const JacT& J, const BoundT& lower, const BoundT& upper,
+// n = 6 or 7), the dynamic-with-maximum ones for other n and for the public rhs(). H and Hᵀ
+// are given apart: a diagonal H (the paper's weighting) comes as its diagonal.
+template <class HT, class HtT, class JacT, class BoundT, class JointT, class TaskT>
+void network_rhs(const HT& H, const HtT& Ht, const JacT& J, const BoundT& lower, const BoundT& upper,
                  const TaskT& rdot, double gamma, double B, const JointT& x, const TaskT& y,
                  JointT& dx, TaskT& dy) {
   // Mu + q with M = [H −Jᵀ; J 0] (eq. 13), q = (0, −ṙ) (eq. 14)
@@ -20,7 +24,7 @@ void network_rhs(const HT& H, const JacT& J, const BoundT& lower, const BoundT& 
   const JointT e1 = (x - g1).cwiseMax(lower).cwiseMin(upper) - x;
   const TaskT e2 = (y - g2).cwiseMax(-B).cwiseMin(B) - y;
   // u̇ = γ (I + Mᵀ) e with Mᵀ = [Hᵀ Jᵀ; −J 0] (eq. 17)
-  dx.noalias() = gamma * (e1 + H.transpose() * e1 + J.transpose() * e2);
+  dx.noalias() = gamma * (e1 + Ht * e1 + J.transpose() * e2);
   dy.noalias() = gamma * (e2 - J * e1);
 }
 
@@ -37,29 +41,69 @@ void QpPdnn::rhs(const Problem& p, const JointVec& x, const TaskVec& y, JointVec
                  TaskVec& dy) const {
   dx.resize(x.size());
   dy.resize(y.size());
-  network_rhs(p.H, p.J, p.lower, p.upper, p.rdot, params_.gamma, params_.dual_bound, x, y, dx, dy);
+  network_rhs(p.H, p.H.transpose(), p.J, p.lower, p.upper, p.rdot, params_.gamma, params_.dual_bound, x, y, dx, dy);
+}
+
+// Off-diagonal entries of H all exactly zero (checked along the n·(n − 1) entries between
+// consecutive diagonal entries of the column-major storage).
+template <int N>
+bool is_diagonal(const JointMat& H) {
+  const int n = N > 0 ? N : static_cast<int>(H.rows());
+  const double* h = H.data();
+  std::uint64_t bits = 0;  // −0 counts as nonzero (then the dense path, same result)
+  for (int c = 0; c + 1 < n; ++c)
+    for (int k = 1; k <= n; ++k) bits |= std::bit_cast<std::uint64_t>(h[c * (n + 1) + k]);
+  return bits == 0;
 }
 
 template <int M, int N>
 bool QpPdnn::integrate(const Problem& p, JointVec& qdot) {
+  return is_diagonal<N == Eigen::Dynamic ? 0 : N>(p.H) ? integrate_h<M, N, true>(p, qdot)
+                                                       : integrate_h<M, N, false>(p, qdot);
+}
+
+template <int M, int N, bool Diag>
+bool QpPdnn::integrate_h(const Problem& p, JointVec& qdot) {
+  // The problem copied into fixed-size storage, joints zero-padded to an even count P so that
+  // Eigen vectorises every joint-space operation in pairs (the padding stays 0: ξ± = 0, zero rows
+  // and columns of H and J).
+  constexpr int P = N == Eigen::Dynamic ? Eigen::Dynamic : (N + 1) / 2 * 2;
+  constexpr int kP = N == Eigen::Dynamic ? kMaxDof : P;  // storage
   using Task = Eigen::Matrix<double, M, 1>;
-  constexpr int kN = N == Eigen::Dynamic ? kMaxDof : N;  // storage
-  using Joint = Eigen::Matrix<double, N, 1, Eigen::ColMajor, kN, 1>;
-  using JointM = Eigen::Matrix<double, N, N, Eigen::ColMajor, kN, kN>;
-  using JacM = Eigen::Matrix<double, M, N, M == 1 ? Eigen::RowMajor : Eigen::ColMajor, M, kN>;
-  // views of the problem with the sizes fixed at compile time (no copies)
-  const int n = p.dof();
-  const Eigen::Map<const JacM> J(p.J.data(), M, n);
-  const Eigen::Map<const JointM> H(p.H.data(), n, n);
-  const Eigen::Map<const Joint> lower(p.lower.data(), n), upper(p.upper.data(), n);
+  using Joint = Eigen::Matrix<double, P, 1, Eigen::ColMajor, kP, 1>;
+  using JointM = Eigen::Matrix<double, P, P, Eigen::ColMajor, kP, kP>;
+  using JacT = Eigen::Matrix<double, P, M, M == 1 ? Eigen::ColMajor : Eigen::ColMajor, kP, M>;  // Jᵀ
+  const int n = N == Eigen::Dynamic ? p.dof() : N, np = N == Eigen::Dynamic ? n : P;
+  JacT Jt;
+  Joint lower, upper, x, hdiag;
+  JointM Hfull;
+  if constexpr (N == Eigen::Dynamic) {
+    Jt.resize(np, M);
+    lower.resize(np), upper.resize(np), x.resize(np), hdiag.resize(np);
+    if (!Diag) Hfull.resize(np, np);
+  }
+  for (int i = n; i < np; ++i) {  // the padding
+    lower(i) = upper(i) = x(i) = hdiag(i) = 0.0;
+    for (int k = 0; k < M; ++k) Jt(i, k) = 0.0;
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < M; ++k) Jt(i, k) = p.J(k, i);
+    lower(i) = p.lower(i);
+    upper(i) = p.upper(i);
+    x(i) = x_(i);
+    if (Diag) hdiag(i) = p.H(i, i);
+  }
+  if constexpr (!Diag)
+    for (int j = 0; j < np; ++j)
+      for (int i = 0; i < np; ++i) Hfull(i, j) = i < n && j < n ? p.H(i, j) : 0.0;
   const Task rdot = p.rdot;
-  Joint x = Eigen::Map<const Joint>(x_.data(), n);
   Task y = y_;
   const double h = p.dt, g = params_.gamma, B = params_.dual_bound;
   auto f = [&](const Joint& xs, const Task& ys, Joint& dx, Task& dy) {
-    network_rhs(H, J, lower, upper, rdot, g, B, xs, ys, dx, dy);
+    if constexpr (Diag) network_rhs(hdiag.asDiagonal(), hdiag.asDiagonal(), Jt.transpose(), lower, upper, rdot, g, B, xs, ys, dx, dy);
+    else network_rhs(Hfull, Hfull.transpose(), Jt.transpose(), lower, upper, rdot, g, B, xs, ys, dx, dy);
   };
-  Joint dx;
+  Joint dx(np);
   Task dy;
   for (int it = 0; it < params_.iterations; ++it) {
     if (params_.integrator == Integrator::euler) {
@@ -67,7 +111,7 @@ bool QpPdnn::integrate(const Problem& p, JointVec& qdot) {
       x += h * dx;
       y += h * dy;
     } else {  // classic Runge-Kutta 4 on eq. 17
-      Joint k2x, k3x, k4x;
+      Joint k2x(np), k3x(np), k4x(np);
       Task k2y, k3y, k4y;
       f(x, y, dx, dy);
       f(x + 0.5 * h * dx, y + 0.5 * h * dy, k2x, k2y);
@@ -77,11 +121,16 @@ bool QpPdnn::integrate(const Problem& p, JointVec& qdot) {
       y += (h / 6.0) * (dy + 2.0 * k2y + 2.0 * k3y + k4y);
     }
   }
-  Eigen::Map<Joint>(x_.data(), n) = x;
+  double probe = 0.0;  // stays 0 unless the state is NaN or ±∞
+  for (int i = 0; i < n; ++i) {
+    x_(i) = x(i);
+    probe += x(i) * 0.0;
+  }
+  for (int k = 0; k < M; ++k) probe += y(k) * 0.0;
   y_ = y;
-  if (!x.allFinite() || !y.allFinite()) return false;
+  if (!(probe == 0.0)) return false;
   qdot.resize(n);
-  Eigen::Map<Joint>(qdot.data(), n) = x.cwiseMax(lower).cwiseMin(upper);
+  for (int i = 0; i < n; ++i) qdot(i) = std::min(std::max(x(i), p.lower(i)), p.upper(i));
   return true;
 }
 

@@ -37,6 +37,8 @@ class QpPdnn final : public Solver {
   // entries; false if the state became non-finite.
   template <int M, int N>
   bool integrate(const Problem& p, JointVec& qdot);
+  template <int M, int N, bool Diag>  // Diag: H is diagonal
+  bool integrate_h(const Problem& p, JointVec& qdot);
   template <int N>
   bool integrate_task(const Problem& p, int m, JointVec& qdot);
 
