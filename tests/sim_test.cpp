@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <fstream>
 #include <random>
 
 #include "test_problems.hpp"
@@ -176,14 +177,14 @@ TEST(Sim, AxisAnchorJacobianEqualsMujocosJacSite) {
 
 // issue 14: set_positions computes only the frames, axes and anchors the loop reads
 // (sim/src/chain_kinematics.cpp); mj() runs MuJoCo's full mj_kinematics: the site frame and both
-// Jacobians (joint axes, anchors) must agree to 1e-12.
-TEST(Sim, ChainKinematicsEqualsMujocosKinematics) {
-  const RobotModel model(kScene);
+// Jacobians (joint axes, anchors) must agree to 1e-12. Returns the largest difference.
+double chain_vs_mujoco(const std::string& scene, const std::string& site, int trials) {
+  const RobotModel model(scene);
   RobotData data(model);
-  const int ee = model.site_id("ee");
+  const int ee = model.site_id(site);
   std::mt19937_64 rng(1414);
   double worst = 0.0;
-  for (int trial = 0; trial < 1000; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     data.set_positions(test::random_posture(model.limits(), rng));
     const Eigen::Vector3d p = data.site_position(ee);
     const Eigen::Matrix3d R = data.site_rotation(ee);
@@ -191,12 +192,44 @@ TEST(Sim, ChainKinematicsEqualsMujocosKinematics) {
     data.site_jacobian(ee, Jp, Jr);
     data.mj();  // the full mj_kinematics for the same θ
     data.site_jacobian(ee, Mp, Mr);
+    EXPECT_GT(p.norm(), 0.05) << scene;  // a real pose, not zeros on both sides
     worst = std::max({worst, (p - data.site_position(ee)).cwiseAbs().maxCoeff(),
                       (R - data.site_rotation(ee)).cwiseAbs().maxCoeff(),
                       (Jp - Mp).cwiseAbs().maxCoeff(), (Jr - Mr).cwiseAbs().maxCoeff()});
   }
-  EXPECT_LE(worst, 1e-12);
-  EXPECT_GT(data.site_position(ee).norm(), 0.1);  // a real pose, not zeros on both sides
+  return worst;
+}
+
+TEST(Sim, ChainKinematicsEqualsMujocosKinematics) {
+  for (const char* robot : {"kuka_lwr", "kuka_iiwa14", "franka_panda", "ur5e"})
+    EXPECT_LE(chain_vs_mujoco(std::string(IKB_MODELS_DIR) + "/" + robot + "/scene.xml", "ee", 1000), 1e-12) << robot;
+}
+
+// The chain's general paths, which the robots of models/ do not take: tilted axes (Rodrigues),
+// anchors off the body origin, two hinges in one body, rotations that are not quarter turns, a
+// rotated site, qpos0 ≠ 0 (ref).
+TEST(Sim, ChainKinematicsEqualsMujocosOnTiltedOffCentreJoints) {
+  const std::string path = ::testing::TempDir() + "/ikb_chain_test.xml";
+  std::ofstream(path) << R"(<mujoco>
+  <worldbody>
+    <body pos="0.1 0 0.2" quat="0.9 0.1 0.3 0.2">
+      <joint name="j1" type="hinge" axis="0.6 0 0.8" pos="0.05 -0.02 0.1" range="-2 2" limited="true" ref="0.3"/>
+      <geom type="sphere" size="0.05" mass="1"/>
+      <body pos="0 0.3 0.1" quat="0.7 0.1 -0.7 0.1">
+        <joint name="j2" type="hinge" axis="0 1 0" range="-2 2" limited="true"/>
+        <joint name="j3" type="hinge" axis="1 2 3" pos="0.1 0 0" range="-2 2" limited="true"/>
+        <geom type="sphere" size="0.05" mass="1"/>
+        <body pos="0.2 0 0.3" euler="90 0 0">
+          <joint name="j4" type="hinge" axis="0 0 1" pos="0 0.05 0" range="-2 2" limited="true"/>
+          <geom type="sphere" size="0.05" mass="1"/>
+          <site name="tip" pos="0.1 0.2 0.3" quat="0.5 0.5 0.5 -0.5"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <custom><numeric name="velocity_limit" data="1 1 1 1"/></custom>
+</mujoco>)";
+  EXPECT_LE(chain_vs_mujoco(path, "tip", 1000), 1e-12);
 }
 
 }  // namespace

@@ -1,15 +1,26 @@
 #include "ikb/core/bounds.hpp"
 
+#include <algorithm>
+
 namespace ikb {
 
 void velocity_bounds(const JointVec& theta, const JointLimits& limits, double mu_p,
                      JointVec& lower, JointVec& upper) {
-  const JointVec& v = limits.velocity;
   // eq. 10. Inside the limits the outer clamps change nothing (μp(θ⁻ − θ) ≤ 0 ≤ θ̇⁺ and
   // μp(θ⁺ − θ) ≥ 0 ≥ θ̇⁻); beyond one they keep the restoring velocity within ±θ̇⁺.
-  lower = (mu_p * (limits.lower - theta)).cwiseMax(-v).cwiseMin(v);
-  upper = (mu_p * (limits.upper - theta)).cwiseMin(v).cwiseMax(-v);
-  lower = lower.cwiseMin(upper);
+  // A plain loop: the same operations per joint as the Eigen expressions, without their cost.
+  const int n = static_cast<int>(theta.size());
+  lower.resize(n);
+  upper.resize(n);
+  const double *q = theta.data(), *v = limits.velocity.data(), *ql = limits.lower.data(),
+               *qu = limits.upper.data();
+  double *lo = lower.data(), *up = upper.data();
+  for (int i = 0; i < n; ++i) {
+    const double l = std::min(std::max(mu_p * (ql[i] - q[i]), -v[i]), v[i]);
+    const double u = std::max(std::min(mu_p * (qu[i] - q[i]), v[i]), -v[i]);
+    lo[i] = std::min(l, u);
+    up[i] = u;
+  }
 }
 
 }  // namespace ikb

@@ -14,81 +14,122 @@ bool chain_kinematics_applies(const mjModel* m) {
 
 namespace {
 
-// Inlined quaternion and rotation helpers (MuJoCo's mju_mulQuat, mju_quat2Mat, mju_rotVecMat).
-inline void mul_quat(mjtNum* r, const mjtNum* a, const mjtNum* b) {
-  const mjtNum t[4] = {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-                       a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-                       a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-                       a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-  r[0] = t[0], r[1] = t[1], r[2] = t[2], r[3] = t[3];
+// Row-major 3 × 3 helpers: r = Av, C = AB.
+inline void mat_vec(double* r, const double* A, const double* v) {
+  for (int i = 0; i < 3; ++i) r[i] = A[3 * i] * v[0] + A[3 * i + 1] * v[1] + A[3 * i + 2] * v[2];
 }
-inline void quat_to_mat(mjtNum* R, const mjtNum* q) {  // q of unit norm
-  const mjtNum q00 = q[0] * q[0], q01 = q[0] * q[1], q02 = q[0] * q[2], q03 = q[0] * q[3];
-  const mjtNum q11 = q[1] * q[1], q12 = q[1] * q[2], q13 = q[1] * q[3];
-  const mjtNum q22 = q[2] * q[2], q23 = q[2] * q[3], q33 = q[3] * q[3];
-  R[0] = q00 + q11 - q22 - q33, R[4] = q00 - q11 + q22 - q33, R[8] = q00 - q11 - q22 + q33;
-  R[1] = 2 * (q12 - q03), R[2] = 2 * (q13 + q02), R[3] = 2 * (q12 + q03);
-  R[5] = 2 * (q23 - q01), R[6] = 2 * (q13 - q02), R[7] = 2 * (q23 + q01);
-}
-inline void rot(mjtNum* r, const mjtNum* R, const mjtNum* v) {  // r = Rv (R row-major)
-  r[0] = R[0] * v[0] + R[1] * v[1] + R[2] * v[2];
-  r[1] = R[3] * v[0] + R[4] * v[1] + R[5] * v[2];
-  r[2] = R[6] * v[0] + R[7] * v[1] + R[8] * v[2];
+inline void mat_mat(double* C, const double* A, const double* B) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
 }
 
 }  // namespace
 
-void chain_kinematics(const mjModel* m, mjData* d) {
-  mju_zero3(d->xpos);
-  mju_unit4(d->xquat);
-  mju_zero(d->xmat, 9);
-  d->xmat[0] = d->xmat[4] = d->xmat[8] = 1;
+ChainKinematics::ChainKinematics(const mjModel* m) {
   for (int i = 1; i < m->nbody; ++i) {
-    const int pid = m->body_parentid[i];
-    mjtNum xpos[3], xquat[4], R[9], v[3];
-    // fixed translation and rotation relative to the parent (the world frame is the identity)
-    rot(xpos, d->xmat + 9 * pid, m->body_pos + 3 * i);
-    for (int k = 0; k < 3; ++k) xpos[k] += d->xpos[3 * pid + k];
-    mul_quat(xquat, d->xquat + 4 * pid, m->body_quat + 4 * i);
-    for (int j = 0; j < m->body_jntnum[i]; ++j) {  // hinges (chain_kinematics_applies)
-      const int jid = m->body_jntadr[i] + j;
-      const mjtNum* axis = m->jnt_axis + 3 * jid;
-      const mjtNum* jpos = m->jnt_pos + 3 * jid;
-      mjtNum* xaxis = d->xaxis + 3 * jid;
-      mjtNum* xanchor = d->xanchor + 3 * jid;
-      const bool centred = jpos[0] == 0 && jpos[1] == 0 && jpos[2] == 0;  // anchor at the origin
-      quat_to_mat(R, xquat);
-      rot(xaxis, R, axis);
-      if (centred) {
-        for (int k = 0; k < 3; ++k) xanchor[k] = xpos[k];
-      } else {
-        rot(xanchor, R, jpos);
-        for (int k = 0; k < 3; ++k) xanchor[k] += xpos[k];
+    Body b{m->body_parentid[i], m->body_jntadr[i], m->body_jntnum[i], {}, {}, true, {}, {}};
+    for (int k = 0; k < 3; ++k) b.pos[k] = m->body_pos[3 * i + k];
+    mju_quat2Mat(b.R, m->body_quat + 4 * i);
+    for (int j = 0; j < 3 && b.permutation; ++j) {  // each column ±e_r, the rest within 1e-12 of 0
+      int nonzero = 0;
+      for (int r = 0; r < 3; ++r) {
+        const double v = b.R[3 * r + j];
+        if (std::abs(std::abs(v) - 1.0) <= 1e-12) {
+          b.perm[j] = r;
+          b.sign[j] = v > 0 ? 1.0 : -1.0;
+          ++nonzero;
+        } else if (!(std::abs(v) <= 1e-12)) {
+          nonzero = 2;
+        }
       }
-      // rotation by θ − θ₀ about the axis (mju_axisAngle2Quat), then the off-centre correction
-      const int qadr = m->jnt_qposadr[jid];
-      const mjtNum half = 0.5 * (d->qpos[qadr] - m->qpos0[qadr]);
-      const mjtNum s = std::sin(half);
-      const mjtNum qloc[4] = {std::cos(half), s * axis[0], s * axis[1], s * axis[2]};
-      mul_quat(xquat, xquat, qloc);
-      if (centred) continue;  // xpos = xanchor already
-      quat_to_mat(R, xquat);
-      rot(v, R, jpos);
-      for (int k = 0; k < 3; ++k) xpos[k] = xanchor[k] - v[k];
+      b.permutation = nonzero == 1;
     }
-    const mjtNum norm = std::sqrt(xquat[0] * xquat[0] + xquat[1] * xquat[1] + xquat[2] * xquat[2] + xquat[3] * xquat[3]);
-    for (int k = 0; k < 4; ++k) xquat[k] /= norm;  // mju_normalize4 (norm ≈ 1 here)
-    mju_copy4(d->xquat + 4 * i, xquat);
-    mju_copy3(d->xpos + 3 * i, xpos);
-    quat_to_mat(d->xmat + 9 * i, xquat);
+    bodies_.push_back(b);
   }
-  for (int s = 0; s < m->nsite; ++s) {  // mj_local2Global of the sites
-    const int b = m->site_bodyid[s];
-    mjtNum q[4];
-    rot(d->site_xpos + 3 * s, d->xmat + 9 * b, m->site_pos + 3 * s);
-    for (int k = 0; k < 3; ++k) d->site_xpos[3 * s + k] += d->xpos[3 * b + k];
-    mul_quat(q, d->xquat + 4 * b, m->site_quat + 4 * s);
-    quat_to_mat(d->site_xmat + 9 * s, q);
+  for (int j = 0; j < m->njnt; ++j) {
+    Joint jt{j, m->jnt_qposadr[j], {}, {}, false, false};
+    for (int k = 0; k < 3; ++k) {
+      jt.axis[k] = m->jnt_axis[3 * j + k];
+      jt.pos[k] = m->jnt_pos[3 * j + k];
+    }
+    jt.z_axis = jt.axis[0] == 0 && jt.axis[1] == 0 && jt.axis[2] == 1;
+    jt.centred = jt.pos[0] == 0 && jt.pos[1] == 0 && jt.pos[2] == 0;
+    joints_.push_back(jt);
+  }
+  for (int s = 0; s < m->nsite; ++s) {
+    Site st{m->site_bodyid[s], {}, {}};
+    for (int k = 0; k < 3; ++k) st.pos[k] = m->site_pos[3 * s + k];
+    mju_quat2Mat(st.R, m->site_quat + 4 * s);
+    sites_.push_back(st);
+  }
+}
+
+void ChainKinematics::operator()(const mjModel* m, mjData* d) const {
+  for (int k = 0; k < 3; ++k) d->xpos[k] = 0.0;
+  for (int k = 0; k < 9; ++k) d->xmat[k] = k % 4 == 0 ? 1.0 : 0.0;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const Body& body = bodies_[b];
+    const int i = static_cast<int>(b) + 1;
+    // the frame in locals (the outputs are all double*: no aliasing in the arithmetic)
+    double Rp[9], pp[3], xpos[3], R[9];
+    for (int k = 0; k < 9; ++k) Rp[k] = d->xmat[9 * body.parent + k];
+    for (int k = 0; k < 3; ++k) pp[k] = d->xpos[3 * body.parent + k];
+    // the fixed offset and rotation relative to the parent
+    mat_vec(xpos, Rp, body.pos);
+    for (int k = 0; k < 3; ++k) xpos[k] += pp[k];
+    if (body.permutation) {
+      for (int r = 0; r < 3; ++r)
+        for (int j = 0; j < 3; ++j) R[3 * r + j] = body.sign[j] * Rp[3 * r + body.perm[j]];
+    } else {
+      mat_mat(R, Rp, body.R);
+    }
+    for (int jj = 0; jj < body.joints; ++jj) {  // hinges (chain_kinematics_applies)
+      const Joint& jt = joints_[static_cast<std::size_t>(body.first_joint + jj)];
+      double axis[3], anchor[3];
+      if (jt.z_axis) axis[0] = R[2], axis[1] = R[5], axis[2] = R[8];
+      else mat_vec(axis, R, jt.axis);
+      if (jt.centred) {
+        for (int k = 0; k < 3; ++k) anchor[k] = xpos[k];
+      } else {
+        mat_vec(anchor, R, jt.pos);
+        for (int k = 0; k < 3; ++k) anchor[k] += xpos[k];
+      }
+      for (int k = 0; k < 3; ++k) {
+        d->xaxis[3 * jt.id + k] = axis[k];
+        d->xanchor[3 * jt.id + k] = anchor[k];
+      }
+      // rotation by φ = θ − θ₀ about the axis: R ← R·Rot(a, φ)
+      const double phi = d->qpos[jt.qadr] - m->qpos0[jt.qadr];
+      const double s = std::sin(phi), c = std::cos(phi);
+      if (jt.z_axis) {  // Rot(z, φ) turns columns 0 and 1
+        for (int r = 0; r < 3; ++r) {
+          const double u = R[3 * r], v = R[3 * r + 1];
+          R[3 * r] = c * u + s * v;
+          R[3 * r + 1] = c * v - s * u;
+        }
+      } else {  // Rodrigues: Rot = I + s[a]× + (1 − c)[a]×²
+        const double* a = jt.axis;
+        const double t = 1.0 - c;
+        const double rot[9] = {c + t * a[0] * a[0],        t * a[0] * a[1] - s * a[2], t * a[0] * a[2] + s * a[1],
+                               t * a[0] * a[1] + s * a[2], c + t * a[1] * a[1],        t * a[1] * a[2] - s * a[0],
+                               t * a[0] * a[2] - s * a[1], t * a[1] * a[2] + s * a[0], c + t * a[2] * a[2]};
+        double Rn[9];
+        mat_mat(Rn, R, rot);
+        for (int k = 0; k < 9; ++k) R[k] = Rn[k];
+      }
+      if (jt.centred) continue;  // xpos = anchor already
+      double v[3];  // off-centre: the body origin moves about the anchor
+      mat_vec(v, R, jt.pos);
+      for (int k = 0; k < 3; ++k) xpos[k] = anchor[k] - v[k];
+    }
+    for (int k = 0; k < 3; ++k) d->xpos[3 * i + k] = xpos[k];
+    for (int k = 0; k < 9; ++k) d->xmat[9 * i + k] = R[k];
+  }
+  for (const Site& st : sites_) {  // mj_local2Global of the sites
+    const int s = static_cast<int>(&st - sites_.data());
+    mat_vec(d->site_xpos + 3 * s, d->xmat + 9 * st.body, st.pos);
+    for (int k = 0; k < 3; ++k) d->site_xpos[3 * s + k] += d->xpos[3 * st.body + k];
+    mat_mat(d->site_xmat + 9 * s, d->xmat + 9 * st.body, st.R);
   }
 }
 

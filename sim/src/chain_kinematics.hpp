@@ -1,18 +1,52 @@
 #pragma once
-// The part of MuJoCo's mj_kinematics the control loop reads, for a chain of hinge joints (issue 14:
-// mj_kinematics also places every inertial frame and geom, which the loop never reads; it was
-// most of a control step). Same operations in the same order as MuJoCo 2.2.2's mj_kinematics
-// (engine_core_smooth.c), with its quaternion helpers inlined, so the results agree to rounding
-// (tested to 1e-12).
+// The part of MuJoCo's mj_kinematics the control loop reads, for a chain (tree) of hinge joints
+// (issue 14: mj_kinematics also places every inertial frame and geom, which the loop never reads;
+// it was most of a control step). MuJoCo composes quaternions and converts each to a matrix;
+// here the frames are composed as rotation matrices: each body's fixed rotation relative to its
+// parent is converted once, at construction (a quarter turn, as URDF's rpy = ±π/2 gives, within
+// 1e-12 of a signed permutation of the axes is kept as that permutation: the product is then a
+// reordering of columns), and a hinge about z (every robot of models/) turns two columns. Same quantities as MuJoCo 2.2.2's mj_kinematics, equal to rounding
+// (tested to 1e-12 on every robot, tests/robots_test.cpp, and on a model with off-centre, tilted
+// and multiple joints per body, tests/sim_test.cpp).
 #include <mujoco/mujoco.h>
+
+#include <vector>
 
 namespace ikb::sim {
 
-// True when every joint is a hinge and no body is a mocap body: chain_kinematics applies.
+// True when every joint is a hinge and no body is a mocap body: ChainKinematics applies.
 bool chain_kinematics_applies(const mjModel* m);
 
-// From d->qpos: body frames (xpos, xquat, xmat), joint axes and anchors (xaxis, xanchor) and site
-// frames (site_xpos, site_xmat). Not computed: xipos, ximat, geom_xpos, geom_xmat.
-void chain_kinematics(const mjModel* m, mjData* d);
+class ChainKinematics {
+ public:
+  explicit ChainKinematics(const mjModel* m);  // allocates; once per RobotData
+  // From d->qpos: body frames (xpos, xmat), joint axes and anchors (xaxis, xanchor) and site
+  // frames (site_xpos, site_xmat). Not computed: xquat, xipos, ximat, geom_xpos, geom_xmat.
+  // m must be the model given to the constructor (or a copy of it). No allocation.
+  void operator()(const mjModel* m, mjData* d) const;
+
+ private:
+  struct Joint {
+    int id, qadr;
+    double axis[3], pos[3];  // local axis and anchor
+    bool z_axis;             // axis = (0, 0, 1): the rotation turns the first two columns
+    bool centred;            // anchor at the body origin
+  };
+  struct Body {
+    int parent, first_joint, joints;
+    double pos[3], R[9];  // fixed offset and rotation relative to the parent (R row-major)
+    // R as a signed permutation (column j of R = sign[j]·e_perm[j]) when it is one
+    bool permutation;
+    int perm[3];
+    double sign[3];
+  };
+  struct Site {
+    int body;
+    double pos[3], R[9];
+  };
+  std::vector<Body> bodies_;  // bodies 1 .. nbody − 1
+  std::vector<Joint> joints_;
+  std::vector<Site> sites_;
+};
 
 }  // namespace ikb::sim

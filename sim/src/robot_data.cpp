@@ -14,12 +14,14 @@ namespace ikb {
 
 void RobotData::Deleter::operator()(mjData_* d) const { mj_deleteData(d); }
 void RobotData::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+void RobotData::ChainDeleter::operator()(sim::ChainKinematics* c) const { delete c; }
 
 const mjModel* RobotData::m() const { return own_model_ ? own_model_.get() : model_.mj(); }
 
 RobotData::RobotData(const RobotModel& model)
     : model_(model), data_(mj_makeData(model.mj())), n_(model.dof()),
       chain_(sim::chain_kinematics_applies(model.mj())) {
+  if (chain_) chain_kin_.reset(new sim::ChainKinematics(model.mj()));
   scratch_.resize(n_, n_);
   set_positions(JointVec::Zero(n_));
 }
@@ -30,14 +32,14 @@ void RobotData::set_positions(const JointVec& theta) {
   for (int i = 0; i < n_; ++i) d->qpos[i] = theta(i);
   // issue 14: only the frames, axes and anchors the loop reads; the rest of mj_kinematics
   // (inertial and geom frames) when the inertia or mj() needs it (ensure_kinematics)
-  if (chain_) sim::chain_kinematics(m(), d);
+  if (chain_) (*chain_kin_)(m(), d);
   else mj_kinematics(m(), d);
   kinematics_valid_ = !chain_;
   com_valid_ = false;  // mj_comPos only when the inertia needs it
 }
 
 void RobotData::use_mujoco_kinematics(bool on) {
-  chain_ = !on && sim::chain_kinematics_applies(m());
+  chain_ = !on && chain_kin_;
   set_positions(theta_);
 }
 
@@ -62,25 +64,27 @@ Eigen::Matrix3d RobotData::site_rotation(int site) const {
 void RobotData::site_jacobian(int site, PositionJacobian& J) {
   const mjData* d = data_.get();
   const mjtNum* p = d->site_xpos + 3 * site;
-  const auto& moves = model_.joints_moving_site(site);
+  const bool* moves = model_.joints_moving_site(site).data();
   J.resize(3, n_);
+  double* row0 = J.data();  // row-major 3 × n: rows at 0, n, 2n
   for (int j = 0; j < n_; ++j) {  // plain loop: the Eigen maps and temporaries cost ~3×
     const mjtNum *a = d->xaxis + 3 * j, *o = d->xanchor + 3 * j;
     const double r0 = p[0] - o[0], r1 = p[1] - o[1], r2 = p[2] - o[2];
-    const bool on = moves[static_cast<std::size_t>(j)];
-    J(0, j) = on ? a[1] * r2 - a[2] * r1 : 0.0;
-    J(1, j) = on ? a[2] * r0 - a[0] * r2 : 0.0;
-    J(2, j) = on ? a[0] * r1 - a[1] * r0 : 0.0;
+    const bool on = moves[j];
+    row0[j] = on ? a[1] * r2 - a[2] * r1 : 0.0;
+    row0[n_ + j] = on ? a[2] * r0 - a[0] * r2 : 0.0;
+    row0[2 * n_ + j] = on ? a[0] * r1 - a[1] * r0 : 0.0;
   }
 }
 
 void RobotData::site_jacobian(int site, PositionJacobian& Jp, PositionJacobian& Jr) {
   site_jacobian(site, Jp);
-  const auto& moves = model_.joints_moving_site(site);
+  const bool* moves = model_.joints_moving_site(site).data();
+  const mjtNum* axes = data_->xaxis;
   Jr.resize(3, n_);
+  double* row0 = Jr.data();
   for (int j = 0; j < n_; ++j)
-    Jr.col(j) = moves[static_cast<std::size_t>(j)] ? Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(data_->xaxis + 3 * j))
-                                                   : Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) row0[k * n_ + j] = moves[j] ? axes[3 * j + k] : 0.0;
 }
 
 void RobotData::site_jacobian_mujoco(int site, PositionJacobian& Jp, PositionJacobian& Jr) {

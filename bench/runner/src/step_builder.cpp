@@ -71,8 +71,12 @@ void StepBuilder::build(double t, const JointVec& theta, const JointVec& qdot, P
   k.r = data_.site_position(site_);
   k.R = data_.site_rotation(site_);
   data_.site_jacobian(site_, Jp_, Jr_);  // eq. 1
-  p.J.topRows<3>() = Jp_;
-  if (pose_) p.J.bottomRows<3>() = Jr_;
+  const int n = static_cast<int>(Jp_.cols());
+  for (int j = 0; j < n; ++j)  // plain copies into the column-major J (cheaper than the blocks)
+    for (int r = 0; r < 3; ++r) {
+      p.J(r, j) = Jp_(r, j);
+      if (pose_) p.J(3 + r, j) = Jr_(r, j);
+    }
   if (mass_) data_.inertia(p.H);  // true kinetic energy ½θ̇ᵀM(θ)θ̇
 
   path_.at(t, k.rd, k.vd, k.ad);

@@ -11,6 +11,9 @@
 struct mjData_;
 
 namespace ikb {
+namespace sim {
+class ChainKinematics;
+}
 
 // 3 × n, row-major as MuJoCo writes it.
 using PositionJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor, 3, kMaxDof>;
@@ -86,6 +89,9 @@ class RobotData {
   struct ModelDeleter {
     void operator()(mjModel_* m) const;
   };
+  struct ChainDeleter {
+    void operator()(sim::ChainKinematics* c) const;
+  };
   const mjModel_* m() const;
   const RobotModel& model_;
   std::unique_ptr<mjModel_, ModelDeleter> own_model_;  // set by set_timestep only
@@ -95,7 +101,8 @@ class RobotData {
   int n_;
   JointVec theta_;
   bool com_valid_ = false;
-  bool chain_ = false;              // chain_kinematics applies to the model
+  std::unique_ptr<sim::ChainKinematics, ChainDeleter> chain_kin_;  // when it applies to the model
+  bool chain_ = false;              // set_positions uses chain_kin_
   bool kinematics_valid_ = false;   // the full mj_kinematics ran for θ
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxDof, kMaxDof> scratch_;
 };
