@@ -186,6 +186,64 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     std::fill(lam, lam + m, 0.0);
     return out;  // no feasible iterate for phase 2: the best bounded least-squares point so far
   }
+  if (!out.feasible) {
+    // The fast exit of infeasible steps: the energy subproblem of BVLS's active set for Jθ̇ = r*
+    // (pseudo-inverse when J_F is rank-deficient, e.g. a joint that does not move the point),
+    // then a multiplier certificate. λ of Jθ̇ = r* is not unique when J_F is rank-deficient:
+    // λ + tρ, ρ = ṙ − r* the fit's residual (J_Fᵀρ = 0 at the fit), keeps stationarity on F and
+    // moves each μᵢ by −t·wᵢ, w = Jᵀρ the fit's gradient, which points out of the box at every
+    // fixed joint: t ≥ 0 large enough gives every μ± its sign. Free joints inside the box and
+    // such a t: the KKT conditions of phase 2 hold, x is the minimum-energy fit. Else phase 2.
+    double xh[kMaxJoints], lh[6], rho[6], w[kMaxJoints] = {};
+    double jmax = 0.0, rmax = 0.0;
+    for (int k = 0; k < m; ++k) {
+      rho[k] = p.rdot(k) - target[k];
+      rmax = std::max(rmax, std::abs(rho[k]));
+      for (int i = 0; i < n; ++i) jmax = std::max(jmax, std::abs(p.J(k, i)));
+    }
+    // a gradient below wtol is rounding (e.g. a joint whose axis passes through the point): it
+    // cannot fix a sign
+    const double wtol = 1e-9 * (1.0 + jmax) * (1.0 + rmax);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < m; ++k) w[i] += p.J(k, i) * rho[k];
+    bool ok = subproblem(p, kkt, st, target, 1e3 * tol.cons_tol, xh, lh);
+    ++count.solves;
+    double t = 0.0;
+    for (int i = 0; i < n && ok; ++i) {
+      ok = std::isfinite(xh[i]);
+      if (!ok || st[i] == kFree || !(p.lower(i) < p.upper(i))) continue;
+      const double sign = st[i] == kLower ? 1.0 : -1.0;  // μ⁻ = μ ≥ 0, μ⁺ = −μ ≥ 0
+      const double now = sign * kkt.mu(i, xh, lh), gain = -sign * w[i];  // sμ(t) = now + t·gain
+      if (now < 0.0 && gain > wtol) t = std::max(t, -now / gain);
+    }
+    // the shift must not act through a rounding-level gradient (it would "certify" anything)
+    for (int i = 0; i < n && ok; ++i) ok = !(std::abs(w[i]) <= wtol) || t * std::abs(w[i]) <= tol.dtol;
+    if (ok) {
+      for (int k = 0; k < m; ++k) lh[k] += t * rho[k];
+      for (int i = 0; i < n && ok; ++i) {
+        if (!(p.lower(i) < p.upper(i))) continue;
+        const double g = kkt.mu(i, xh, lh);
+        if (st[i] == kFree) ok = xh[i] >= p.lower(i) - tol.ftol && xh[i] <= p.upper(i) + tol.ftol && std::abs(g) <= tol.dtol;
+        else ok = (st[i] == kLower ? -g : g) <= tol.dtol;
+        // a column of rounding size (a joint that does not move the point) must not carry
+        // stationarity: |Jᵢᵀλ| would be rounding times a large λ (S near-singular)
+        double c = 0.0, jl = 0.0;
+        for (int k = 0; k < m; ++k) {
+          c = std::max(c, std::abs(p.J(k, i)));
+          jl += p.J(k, i) * lh[k];
+        }
+        if (ok && st[i] == kFree && c <= 1e-9 * jmax) ok = std::abs(jl) <= tol.dtol;
+      }
+      for (int k = 0; k < m && ok; ++k) ok = std::isfinite(lh[k]);
+    }
+    if (ok) {
+      for (int i = 0; i < n; ++i) x[i] = xh[i];
+      clamp(p, n, x);
+      std::copy(lh, lh + m, lam);
+      out.optimal = true;
+      return out;
+    }
+  }
   // Phase 2 from the feasible x, st ⊆ active, made independent of the equality.
   make_independent(p, st);
   bool polish = false;
