@@ -5,9 +5,9 @@
 // here the frames are composed as rotation matrices: each body's fixed rotation relative to its
 // parent is converted once, at construction (a quarter turn, as URDF's rpy = ±π/2 gives, within
 // 1e-12 of a signed permutation of the axes is kept as that permutation: the product is then a
-// reordering of columns), and a hinge about z (every robot of models/) turns two columns. Same quantities as MuJoCo 2.2.2's mj_kinematics, equal to rounding
-// (tested to 1e-12 on every robot, tests/robots_test.cpp, and on a model with off-centre, tilted
-// and multiple joints per body, tests/sim_test.cpp).
+// reordering of columns), and a hinge about z (every robot of models/) turns two columns. Same
+// quantities as MuJoCo 2.2.2's mj_kinematics, equal to rounding (tests/sim_test.cpp: ≤ 1e-12 on
+// every robot and on a model with off-centre, tilted and two-per-body hinges).
 #include <mujoco/mujoco.h>
 
 #include <vector>
