@@ -1,5 +1,7 @@
 # ikb::sim — the thin MuJoCo layer: model, per-run data, kinematics, Jacobians, inertia.
-add_library(ikb_sim src/chain_kinematics.cpp src/model_cache.cpp src/robot_model.cpp src/robot_data.cpp)
+add_library(ikb_sim src/chain_kinematics.cpp src/model_cache.cpp src/robot_model.cpp src/robot_data.cpp
+  src/urdf_robot.cpp)
 add_library(ikb::sim ALIAS ikb_sim)
 target_include_directories(ikb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ikb_sim PUBLIC ikb::core mujoco::mujoco Eigen3::Eigen PRIVATE ikb::options)
+target_link_libraries(ikb_sim PUBLIC ikb::core mujoco::mujoco Eigen3::Eigen PRIVATE ikb::options ${urdfdom_LIBRARIES})
+target_include_directories(ikb_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -175,10 +175,19 @@ TEST(KdlPeers, OtherSetUpErrors) {
   EXPECT_THROW(KdlPinv{k}, InputError);
   // a 5-joint chain for the 7-joint model
   try {
-    test::catalog_solver("kdl-nso", {}, {{"tip", "link_5"}});
+    test::catalog_solver("kdl-pinv", {}, {{"tip", "link_5"}});
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("5 joints"), std::string::npos) << e.what();
+  }
+  // KDL's wdls and nso abort on fewer than 6 joints: refused with an error instead
+  for (const char* peer : {"kdl-wdls", "kdl-nso"}) {
+    try {
+      test::catalog_solver(peer, {}, {{"tip", "link_5"}});
+      FAIL() << "no throw";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("needs a chain of at least 6 joints"), std::string::npos) << e.what();
+    }
   }
   k = lwr_params();
   k.tip = "link_1";  // one joint: not an arm

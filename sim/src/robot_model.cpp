@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <cstring>
 
 #include "ikb/core/error.hpp"
 
@@ -23,6 +24,26 @@ RobotModel::RobotModel(const std::string& mjcf_path) : path_(mjcf_path) {
   std::array<char, 1024> err{};
   model_.reset(mj_loadXML(mjcf_path.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
   if (!model_) throw InputError(mjcf_path + ": cannot load MJCF model: " + err.data());
+  check();
+}
+
+RobotModel::RobotModel(const std::string& label, const std::string& mjcf_text) : path_(label) {
+  // MuJoCo 2.2.2 reads text through its virtual file system only.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "ikb_generated.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf_text.size())) != 0)
+    throw InputError(label + ": cannot hold the generated MJCF in MuJoCo's virtual file system");
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], mjcf_text.data(), mjcf_text.size());
+  std::array<char, 1024> err{};
+  model_.reset(mj_loadXML(name, vfs.get(), err.data(), static_cast<int>(err.size())));
+  mj_deleteVFS(vfs.get());
+  if (!model_) throw InputError(label + ": MuJoCo cannot compile the scene generated from it: " + err.data());
+  check();
+}
+
+void RobotModel::check() {
+  const std::string& mjcf_path = path_;
   const mjModel* m = model_.get();
 
   const int n = m->njnt;

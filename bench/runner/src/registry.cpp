@@ -63,7 +63,7 @@ std::string solver_sections() {
 std::unique_ptr<Solver> make_solver(const Scenario& sc, std::string_view name) {
   const SolverEntry& entry = solver_entry(name);
   try {
-    return entry.make(sc.params_for(entry), SolverContext{sc.dof, sc.urdf});
+    return entry.make(sc.params_for(entry), SolverContext{sc.dof, sc.urdf, sc.ee_offset});
   } catch (const ParamError& e) {
     throw InputError(sc.file + ": solver_params." + entry.section_name() + "." + e.key() + ": " + e.what());
   }

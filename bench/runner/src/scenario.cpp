@@ -7,6 +7,7 @@
 #include "ikb/core/error.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/sim/model_cache.hpp"
+#include "ikb/sim/urdf_robot.hpp"
 #include "param_yaml.hpp"
 #include "ikb/runner/run_checks.hpp"
 #include "yaml_fields.hpp"
@@ -186,17 +187,44 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   if (f.has("name") && !is_plain_name(s.name))
     f.fail(f.child("name"), "name", "must be a plain file name (letters, digits, '.', '_', '-', not starting with "
                                     "'.'): it names the folder out/<name>/, got '" + s.name + "'");
+  std::string robot_urdf;
   f.string("model", model);
-  if (model.empty()) f.fail(root, "model", "required: path of the MJCF scene, relative to this file");
-  s.model = (fs::path(path).parent_path() / model).lexically_normal().string();
-  if (!fs::is_regular_file(s.model))
-    f.fail(f.child("model"), "model", "file '" + s.model + "' not found (paths are relative to the scenario file)");
+  f.string("robot", robot_urdf);
+  UrdfRobotSpec urdf_robot;
+  if (!robot_urdf.empty()) {
+    // the user's own robot from its URDF alone: the scene is generated (sim/urdf_robot.hpp)
+    if (!model.empty())
+      f.fail(f.child("model"), "model", "give either model: (an MJCF scene) or robot: (a URDF), not both");
+    if (f.has("urdf"))
+      f.fail(f.child("urdf"), "urdf", "not with robot: (the KDL peers read the robot: URDF itself)");
+    urdf_robot.urdf = (fs::path(path).parent_path() / robot_urdf).lexically_normal().string();
+    if (!fs::is_regular_file(urdf_robot.urdf))
+      f.fail(f.child("robot"), "robot", "file '" + urdf_robot.urdf + "' not found (paths are relative to the scenario file)");
+    f.string("ee_link", urdf_robot.ee_link);
+    if (urdf_robot.ee_link.empty())
+      f.fail(f.child("robot"), "ee_link", "required with robot: the URDF link whose frame carries the flange");
+    JointVec offset = JointVec::Zero(3);
+    f.vector("ee_offset", offset, any, "finite numbers in m, the flange in ee_link's frame");
+    urdf_robot.ee_offset = offset;
+    s.model = urdf_model_key(urdf_robot);
+    s.urdf = urdf_robot.urdf;
+    s.ee_link = urdf_robot.ee_link;
+    s.ee_offset = {offset(0), offset(1), offset(2)};
+  } else {
+    if (model.empty()) f.fail(root, "model", "required: path of the MJCF scene (or robot: a URDF), relative to this file");
+    for (const char* key : {"ee_link", "ee_offset"})
+      if (f.has(key)) f.fail(f.child(key), key, "only with robot: (a URDF); a model: scene has its own site");
+    s.model = (fs::path(path).parent_path() / model).lexically_normal().string();
+    if (!fs::is_regular_file(s.model))
+      f.fail(f.child("model"), "model", "file '" + s.model + "' not found (paths are relative to the scenario file)");
+  }
+  const char* model_key = robot_urdf.empty() ? "model" : "robot";
   // n and the limits come from the model: every joint-sized key below is checked against them
   const auto robot = [&] {
     try {
       return shared_model(s.model);
     } catch (const InputError& e) {
-      f.fail(f.child("model"), "model", e.what());
+      f.fail(f.child(model_key), model_key, e.what());
     }
   }();
   const int n = s.dof = robot->dof();
@@ -263,6 +291,9 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     s.dynamic.substeps = static_cast<int>(substeps);
     d.finish();
   }
+  if (s.mode == Mode::dynamic && !s.ee_link.empty())
+    f.fail(f.child("mode"), "mode", "dynamic needs the joint servos of an MJCF scene; a robot: URDF has none "
+                                    "(use mode: kinematic, or write a scene with <general> servos and give model:)");
   if (s.mode == Mode::dynamic && s.level == Level::acceleration)
     f.fail(f.child("mode"), "mode",
            "the dynamic mode supports level: velocity only (the servos track the integrated joint "
@@ -278,6 +309,11 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     read_solver_params(nullptr, path, s);
   }
   f.finish();
+  if (!s.ee_link.empty()) {  // the KDL peers' chain: the URDF's root to ee_link, unless given
+    ParamSet& kdl = s.solver_params.find("kdl")->second;
+    if (!kdl.given("base")) kdl.set_text("base", read_urdf_arm(urdf_robot).root_link, false);
+    if (!kdl.given("tip")) kdl.set_text("tip", s.ee_link, false);
+  }
 
   if (!urdf.empty()) {
     s.urdf = (fs::path(path).parent_path() / urdf).lexically_normal().string();

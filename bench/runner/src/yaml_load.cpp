@@ -137,9 +137,15 @@ YAML::Node load_chain(const std::string& path, std::vector<std::string>& chain) 
   // paths in the base file stay relative to the base file
   const YAML::Node& cbase = base;
   if (cbase.IsMap()) {
-    for (const char* key : {"model", "urdf"})
+    for (const char* key : {"model", "urdf", "robot"})
       if (cbase[key] && cbase[key].IsScalar() && !croot[key])
         base[key] = fs::absolute(base_path.parent_path() / cbase[key].Scalar()).lexically_normal().string();
+    // The robot is one unit: a file naming it by `robot:` (a URDF) replaces the base's
+    // `model:`/`urdf:`, and one naming `model:` replaces the base's `robot:` keys.
+    if (croot["robot"])
+      for (const char* key : {"model", "urdf"}) base.remove(key);
+    if (croot["model"])
+      for (const char* key : {"robot", "ee_link", "ee_offset"}) base.remove(key);
     base.remove("name");  // a scenario is named after its own file unless it says otherwise
   }
   root.remove("extends");

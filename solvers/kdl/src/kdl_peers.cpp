@@ -58,6 +58,9 @@ KDL::Chain chain_of(const KdlParams& params, const urdf::ModelInterface& model) 
     throw InputError("kdl.tip: the chain '" + params.base + "' -> '" + params.tip + "' in " + params.urdf + " has " +
                      std::to_string(chain.getNrOfJoints()) + " joints; the KDL peers need " +
                      std::to_string(kMinDof) + " to " + std::to_string(kMaxDof));
+  const auto& o = params.tip_offset;
+  if (o[0] != 0 || o[1] != 0 || o[2] != 0)  // the flange beyond the tip link's origin
+    chain.addSegment(KDL::Segment("tip_offset", KDL::Joint(KDL::Joint::Fixed), KDL::Frame(KDL::Vector(o[0], o[1], o[2]))));
   return chain;
 }
 
@@ -90,6 +93,16 @@ KdlJointLimits kdl_joint_limits(const KdlParams& params, const KDL::Chain& chain
   const auto model = read_urdf(params);
   return limits_of(*model, chain);
 }
+
+// KDL 1.5.1's wdls and pinv_nso index 6 x n blocks and abort on n < 6 (an Eigen assertion:
+// orocos_kinematics_dynamics issue 77): refuse such chains with an error instead.
+namespace {
+void require_six_joints(const char* solver, int n) {
+  if (n < 6)
+    throw ParamError("tip", std::string(solver) + " needs a chain of at least 6 joints (KDL's solver aborts on fewer), this one has " +
+                                std::to_string(n) + "; kdl-pinv and the in-house solvers take any n");
+}
+}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 
@@ -147,6 +160,7 @@ KdlWdls::KdlWdls(const KdlParams& params)
     : KdlPeer(params),
       ik_(std::make_unique<KDL::ChainIkSolverVel_wdls>(*chain_, kEps, kMaxIter)),
       weight_ts_(Eigen::MatrixXd::Identity(6, 6)) {
+  require_six_joints("kdl-wdls", n_);
   ik_->setLambda(params.lambda);
   ik_->setWeightTS(weight_ts_);
 }
@@ -172,6 +186,7 @@ StepResult KdlWdls::solve(const Problem& p, JointVec& qdot) {
 // ---------------------------------------------------------------------------------------------
 
 KdlNso::KdlNso(const KdlParams& params) : KdlPeer(params) {
+  require_six_joints("kdl-nso", n_);
   const KdlJointLimits lim = kdl_joint_limits(params, *chain_);
   KDL::JntArray opt(chain_->getNrOfJoints()), w(chain_->getNrOfJoints());
   opt_.resize(n_);
@@ -212,6 +227,7 @@ std::unique_ptr<Solver> make_peer(const ParamSet& ps, const SolverContext& ctx) 
     throw InputError("the KDL peers need the robot's URDF: the scenario needs a `urdf:` key (path relative to the scenario file)");
   KdlParams p;
   p.urdf = ctx.urdf;
+  p.tip_offset = ctx.tip_offset;
   p.base = ps.text("base");
   p.tip = ps.text("tip");
   p.lambda = ps.number("lambda");

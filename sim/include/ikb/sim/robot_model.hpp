@@ -18,6 +18,8 @@ class RobotModel {
   // loaded, or if the model is not a chain of n hinge joints (kMinDof ≤ n ≤ kMaxDof) with limits
   // and a custom numeric `velocity_limit` of size n.
   explicit RobotModel(const std::string& mjcf_path);
+  // Compiles MJCF text (a scene generated from a URDF); `label` names it in messages and path().
+  RobotModel(const std::string& label, const std::string& mjcf_text);
 
   const mjModel_* mj() const { return model_.get(); }
   const std::string& path() const { return path_; }
@@ -37,6 +39,7 @@ class RobotModel {
   struct Deleter {
     void operator()(mjModel_* m) const;
   };
+  void check();  // the checks above, on model_, filling the limits and the joint names
   std::unique_ptr<mjModel_, Deleter> model_;
   std::string path_;
   JointLimits limits_;

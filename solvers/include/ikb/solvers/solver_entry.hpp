@@ -3,6 +3,7 @@
 // its name, what it is, the facts the runner and the contract suite need, its declared
 // parameters (defaults, ranges, units: read and checked once by the scenario loader) and its
 // factory. The in-house solvers are listed in src/solver_list.hpp, one line each.
+#include <array>
 #include <memory>
 #include <span>
 #include <string>
@@ -24,6 +25,7 @@ enum class SolverKind {
 struct SolverContext {
   int dof = 0;         // n, the arm's joints
   std::string urdf;    // the robot's URDF (scenario `urdf:`), "" if none; the KDL peers need it
+  std::array<double, 3> tip_offset{0, 0, 0};  // the flange in the URDF tip link's frame, m (`ee_offset:`)
 };
 
 struct SolverEntry {

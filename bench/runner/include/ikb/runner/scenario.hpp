@@ -2,6 +2,7 @@
 // A scenario: everything one run needs, read from one YAML file (scenarios/*.yaml). Defaults
 // are the paper's values; what the paper does not state (Δt, initial posture, approach, DLS λ
 // and threshold) is chosen in the scenario file and said there.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -44,8 +45,13 @@ struct AccelerationSettings {
 struct Scenario {
   std::string name = "figure8";  // the file's stem
   std::string file;              // where it was read from (for messages)
-  std::string model;             // MJCF path, resolved against the scenario's folder
+  std::string model;             // MJCF path, resolved against the scenario's folder; or, for
+                                 // `robot:`, the model-cache key of the URDF robot (urdf_model_key)
   std::string urdf;              // the robot's URDF ("" if none), for the KDL peers
+  // `robot: arm.urdf` (the URDF alone): the link whose frame carries the flange, and the `ee`
+  // site's offset in that frame (m). Empty/zero for `model:` scenarios.
+  std::string ee_link;
+  std::array<double, 3> ee_offset{0, 0, 0};
   std::string site = "ee";       // end-effector site
   int dof = 0;                   // n, the model's joint count (kMinDof..kMaxDof)
   double dt = 1e-3;              // control period Δt, s (KUKA FRI rate)

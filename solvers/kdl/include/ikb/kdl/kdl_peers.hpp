@@ -44,6 +44,7 @@
 //
 // Set-up errors (URDF missing or unreadable, base or tip not a link, chain not 2..12 joints)
 // throw ikb::InputError naming the file, the field and the valid choices.
+#include <array>
 #include <memory>
 #include <string>
 
@@ -70,6 +71,7 @@ struct KdlParams {
   std::string tip = "flange";
   double lambda = 0.02;       // kdl-wdls damping
   double nso_alpha = 0.25;    // kdl-nso null-space gain
+  std::array<double, 3> tip_offset{0, 0, 0};  // the point KDL tracks, in the tip link's frame (m)
 };
 
 // The KDL peers' catalog entries (kdl-pinv, kdl-wdls, kdl-nso), in that order.
