@@ -23,7 +23,8 @@ add_executable(ikb_tests
   render_test.cpp
   robots_test.cpp
   kdl_peers_test.cpp
-  urdf_robot_test.cpp)
+  urdf_robot_test.cpp
+  singular_paths_test.cpp)
 target_include_directories(ikb_tests SYSTEM PRIVATE
   ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ikb_tests PRIVATE ikb::runner ikb::trajectories ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco

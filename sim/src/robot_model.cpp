@@ -79,6 +79,7 @@ void RobotModel::check() {
     for (int b = m->site_bodyid[s]; b > 0; b = m->body_parentid[b])
       for (int j = 0; j < n; ++j)
         if (m->jnt_bodyid[j] == b) moving_[static_cast<std::size_t>(s)][static_cast<std::size_t>(j)] = true;
+  reach_ = compute_arm_reach(m, mj_name2id(m, mjOBJ_SITE, "ee"));
 }
 
 std::vector<std::string> RobotModel::site_names() const {

@@ -79,6 +79,37 @@ class TimeInStatus final : public MetricAccumulator {
   long long n_ = 0;
 };
 
+// ‖r_d − shoulder‖ − R: how far the target lies beyond the arm's reach (> 0: unreachable).
+double beyond_reach(const StepSample& s, const MetricContext& c) { return (*s.xd - c.shoulder).norm() - c.reach; }
+
+// Over the rows of [0, T] whose target is reachable (`inside`) or not: the mean or the max of
+// ‖r − r_d‖, the max of beyond_reach, or the time (rows × Δt). NaN (mean, max) without such rows.
+class OverReach final : public MetricAccumulator {
+ public:
+  enum What { mean_error, max_error, max_beyond, time };
+  OverReach(bool inside, What w, const MetricContext& c) : inside_(inside), w_(w), c_(c) {}
+  void add(const StepSample& s) override {
+    if (!main_phase(s) || !std::isfinite(c_.reach)) return;
+    const double beyond = beyond_reach(s, c_);
+    if ((beyond <= 0) != inside_) return;
+    ++n_;
+    sum_ += s.err;
+    max_ = std::max(max_, w_ == max_beyond ? beyond : s.err);
+  }
+  double value() const override {
+    if (w_ == time) return static_cast<double>(n_) * c_.dt;
+    if (!n_) return kNaN;
+    return w_ == mean_error ? sum_ / static_cast<double>(n_) : max_;
+  }
+
+ private:
+  bool inside_;
+  What w_;
+  MetricContext c_;
+  long long n_ = 0;
+  double sum_ = 0, max_ = -INFINITY;
+};
+
 // Min over rows and joints of the distance to the nearest position limit (rad).
 class MinLimitMargin final : public MetricAccumulator {
  public:
@@ -222,9 +253,39 @@ std::vector<MetricEntry> make_table() {
        })},
       {"peak_joint_speed", "rad/s", "peak ‖θ̇‖₂ over the rows of [0, T]", K::real, false, G::none, "", 1, "",
        with<MaxOverMain>(+[](const StepSample& s) { return s.dq->norm(); })},
+      {"peak_joint_speed_ratio", "", "peak over the rows of [0, T] and the joints of |θ̇ᵢ| / θ̇maxᵢ (the velocity limits)",
+       K::real, false, G::none, "", 1, "", [](const MetricContext& c) {
+         const JointVec inv = c.limits.velocity.cwiseInverse();
+         struct Peak final : MetricAccumulator {
+           JointVec inv;
+           double peak = 0;
+           bool any = false;
+           explicit Peak(const JointVec& v) : inv(v) {}
+           void add(const StepSample& s) override {
+             if (!main_phase(s)) return;
+             peak = std::max(peak, s.dq->cwiseAbs().cwiseProduct(inv).maxCoeff());
+             any = true;
+           }
+           double value() const override { return any ? peak : kNaN; }
+         };
+         return std::make_unique<Peak>(inv);
+       }},
       {"peak_joint_acceleration", "rad/s^2",
        "peak ‖θ̈‖₂ over [0, T], θ̈ = (θ̇ᵢ − θ̇ᵢ₋₁)/Δt between consecutive rows of [0, T] (smoothness)", K::real,
        false, G::none, "", 1, "", with_context<PeakJointAcceleration>()},
+      {"mean_error_reachable_m", "m",
+       "Δr over the rows of [0, T] whose r_d is within the stretched reach R of the shoulder (see max_beyond_reach_m)",
+       K::real, false, G::none, "", 1, "", with_context<OverReach>(true, OverReach::mean_error)},
+      {"mean_error_unreachable_m", "m", "Δr over the rows of [0, T] whose r_d is beyond the reach (null if none)",
+       K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::mean_error)},
+      {"max_error_unreachable_m", "m", "peak ‖r − r_d‖ over the rows of [0, T] whose r_d is beyond the reach",
+       K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::max_error)},
+      {"max_beyond_reach_m", "m",
+       "max over [0, T] of ‖r_d − shoulder‖ − R (shoulder: joint 2's anchor at θ = 0; R: the largest "
+       "shoulder-to-flange distance within the joint ranges) where > 0; null if r_d never leaves the reach",
+       K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::max_beyond)},
+      {"time_unreachable_s", "s", "time in [0, T] with r_d beyond the reach (rows × Δt)", K::real, false, G::none,
+       "", 1, "", with_context<OverReach>(false, OverReach::time)},
       {"solve_time_ns_mean", "ns", "mean wall-clock time of a solve (steady_clock around the call)", K::real, true,
        G::none, "solve[ns]", 1, "%10.0f", with_context<SolveTime>(false)},
       {"solve_time_ns_p99", "ns", "99th percentile of the solve times", K::real, true, G::none, "p99[ns]", 1,

@@ -19,7 +19,7 @@ class RunRecorder {
  public:
   RunRecorder(const Scenario& sc, const RobotModel& model, const std::string& solver, long long steps)
       : sc_(sc), solver_(solver),
-        metrics_(MetricContext{model.limits(), sc.dt, steps}) {
+        metrics_(MetricContext{model.limits(), sc.dt, steps, model.reach().shoulder, model.reach().radius}) {
     trace_.resize(static_cast<std::size_t>(steps));
   }
 
@@ -67,6 +67,7 @@ class RunRecorder {
     s.solve_ns = ns_;
     s.q = &row.q;
     s.dq = &row.dq;
+    s.xd = &row.xd;
     s.err = row.err;
     s.ke = row.ke;
     s.ke_true = row.ke_true;

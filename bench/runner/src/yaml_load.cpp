@@ -146,6 +146,13 @@ YAML::Node load_chain(const std::string& path, std::vector<std::string>& chain) 
       for (const char* key : {"model", "urdf"}) base.remove(key);
     if (croot["model"])
       for (const char* key : {"robot", "ee_link", "ee_offset"}) base.remove(key);
+    // So is the path: another trajectory.type replaces the base's trajectory whole (its keys
+    // belong to its type).
+    const auto type_of = [](const YAML::Node& t) {
+      return t && t.IsMap() && t["type"] && t["type"].IsScalar() ? t["type"].Scalar() : std::string("figure_eight");
+    };
+    if (croot["trajectory"] && cbase["trajectory"] && type_of(croot["trajectory"]) != type_of(cbase["trajectory"]))
+      base.remove("trajectory");
     base.remove("name");  // a scenario is named after its own file unless it says otherwise
   }
   root.remove("extends");

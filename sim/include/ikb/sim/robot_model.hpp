@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ikb/core/bounds.hpp"
+#include "ikb/sim/arm_reach.hpp"
 
 struct mjModel_;
 
@@ -34,6 +35,8 @@ class RobotModel {
     return moving_[static_cast<std::size_t>(site)];
   }
   std::vector<std::string> site_names() const;
+  // The shoulder and stretched reach of the site `ee` (arm_reach.hpp; NaN without that site).
+  const ArmReach& reach() const { return reach_; }
 
  private:
   struct Deleter {
@@ -45,6 +48,7 @@ class RobotModel {
   JointLimits limits_;
   std::vector<std::string> joint_names_;
   std::vector<std::array<bool, kMaxDof>> moving_;  // per site
+  ArmReach reach_;
 };
 
 }  // namespace ikb

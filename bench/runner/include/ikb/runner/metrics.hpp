@@ -8,6 +8,7 @@
 //
 // Metrics are streaming: the control loop hands every step to a MetricSet (accumulators made at
 // set-up, storage reserved for the run's steps), so no trace needs to be kept for them.
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <span>
@@ -36,6 +37,7 @@ struct StepSample {
   double solve_ns = 0;      // wall-clock time of the solve
   const JointVec* q = nullptr;   // θ the solver saw (kinematic) or the measured θ (dynamic)
   const JointVec* dq = nullptr;  // θ̇ of the row (see TraceRow)
+  const Eigen::Vector3d* xd = nullptr;  // r_d, the desired flange position
   double err = 0;           // ‖r − r_d‖, m
   double ke = 0;            // ½θ̇ᵀHθ̇ with the scenario's H
   double ke_true = 0;       // ½θ̇ᵀM(θ)θ̇
@@ -47,6 +49,10 @@ struct MetricContext {
   const JointLimits& limits;
   double dt;
   long long steps;          // control steps the run will take at most (for reserving)
+  // The arm's shoulder and stretched reach R (sim/arm_reach.hpp): r_d is reachable if
+  // ‖r_d − shoulder‖ ≤ R. NaN (nothing counts as unreachable) for a model without them.
+  Eigen::Vector3d shoulder = Eigen::Vector3d::Constant(NAN);
+  double reach = NAN;
 };
 
 class MetricAccumulator {
