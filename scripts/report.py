@@ -809,6 +809,9 @@ def main(argv):
     IMG("figures/fig12_dt.png", u"Δt sensitivity. qp-pdnn: " + ddesc + u". dls: %s."
         % ", ".join("Δt %g ms → %s" % (p[0] * 1e3, mm(p[1])) for p in dls_dt))
 
+    import report_robots  # "Every solver on every robot", "Robust to singularities?"
+    report_robots.sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB)
+
     renders = sorted(glob.glob(os.path.join(D, "renders", "*", "still.png")))
     if renders:
         H(2, "Renders")

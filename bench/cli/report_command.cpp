@@ -11,6 +11,7 @@
 // DIR and renamed into place at the end, replacing DIR whole (ikb/runner/publish.hpp); on any
 // failure or SIGINT/SIGTERM the temporary folder is removed, so an existing DIR is left as it was.
 #include "report_command.hpp"
+#include "report_robots.hpp"
 
 #include "ikb/core/version.hpp"
 
@@ -156,7 +157,7 @@ int report_command(const ReportOptions& o) {
   const std::string f_dyn = (scenarios / "figure8_robot_lwr.yaml").string();
   const std::string f_stiff = (scenarios / "figure8_robot.yaml").string();
   const std::string f_lim = (scenarios / "figure8_limit.yaml").string();
-  const std::vector<std::pair<std::string, std::string>> sweep_files{
+  std::vector<std::pair<std::string, std::string>> sweep_files{
       {"sweep_k", (scenarios / "report" / "sweep_k.yaml").string()},
       {"solvers", (scenarios / "report" / "solvers.yaml").string()},
       {"gamma_mu", (scenarios / "report" / "gamma_mu.yaml").string()},
@@ -164,6 +165,8 @@ int report_command(const ReportOptions& o) {
       {"lag", (scenarios / "report" / "lag.yaml").string()},
       {"steps_dt", (scenarios / "report" / "steps_dt.yaml").string()},
       {"posture", (scenarios / "report" / "posture.yaml").string()}};
+  const auto robot_sweeps = robot_sweep_files(scenarios);  // the robot sections (report_robots.hpp)
+  sweep_files.insert(sweep_files.end(), robot_sweeps.begin(), robot_sweeps.end());
   const std::vector<std::string> pair{"qp-pdnn", "dls"};
 
   // Load and validate every scenario and sweep (InputError names the file and field).
@@ -172,6 +175,7 @@ int report_command(const ReportOptions& o) {
            stiff = load_scenario(f_stiff);
   std::vector<Sweep> sweeps;
   for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));
+  const std::vector<Scenario> reach = load_reach_scenarios(scenarios);
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
   model.site_id(kin.site);
   if (stiff.model != kin.model || lim.model != kin.model)
@@ -197,13 +201,16 @@ int report_command(const ReportOptions& o) {
     std::fprintf(stderr, "report: %s ... %.1f s\n", what.c_str(), s);
   };
 
-  step("runs", "kinematic, dynamic and limit runs (8 runs, " + std::to_string(jobs) + " jobs)", [&] {
+  step("runs", "kinematic, dynamic, limit and reach runs (" + std::to_string(8 + reach.size() * reach_trace_solvers().size()) + " runs, " + std::to_string(jobs) + " jobs)", [&] {
     std::vector<RunTask> tasks;
     for (const auto& s : pair) tasks.push_back({&dyn, &dyn_model, s, data / "dynamic"});  // the longest first
     tasks.push_back({&stiff, &model, "qp-pdnn", data / "dynamic_stiff"});
     for (const auto& s : pair) tasks.push_back({&kin, &model, s, data / "kinematic"});
     tasks.push_back({&kin, &model, "qp-exact", data / "kinematic"});  // Fig. 5's exact QP
     for (const auto& s : pair) tasks.push_back({&lim, &model, s, data / "limit"});
+    for (const auto& sc : reach)
+      for (const auto& s : reach_trace_solvers())
+        tasks.push_back({&sc, shared_model(sc.model).get(), s, data / "reach" / fs::path(sc.model).parent_path().filename()});
     run_tasks(tasks, jobs);
   });
 

@@ -1,0 +1,5 @@
+# `ikbench report`, "Every solver on every robot": every solver of `ikbench list` on
+# ../franka_panda/figure8.yaml (the LWR's row is solvers.yaml with H = paper). 10 cases -> data/robot_franka_panda/.
+scenario: ../franka_panda/figure8.yaml
+grid:
+  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
