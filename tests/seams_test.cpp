@@ -115,7 +115,8 @@ TEST(SixJointArm, PostureAndHAreSizedByTheModel) {
   }
 }
 
-// Every metric of the table is written; kinematic runs leave the servo metrics undefined.
+// Every metric of the table is written; kinematic runs leave the servo metrics undefined, and a
+// path that stays within the reach the outside-the-reach ones.
 TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
   sc.duration = 0.2;
@@ -123,8 +124,10 @@ TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   const RunResult r = run_kinematic(sc, *model, "qp-pdnn");
   ASSERT_EQ(r.summary.values.size(), metric_table().size());
   for (std::size_t i = 0; i < metric_table().size(); ++i) {
-    const bool servo = metric_table()[i].key.rfind("servo_", 0) == 0;
-    EXPECT_EQ(std::isnan(r.summary.values[i]), servo) << metric_table()[i].key;
+    const std::string& key = metric_table()[i].key;
+    const bool undefined = key.rfind("servo_", 0) == 0 || key == "mean_error_unreachable_m" ||
+                           key == "max_error_unreachable_m" || key == "max_beyond_reach_m";
+    EXPECT_EQ(std::isnan(r.summary.values[i]), undefined) << key;
   }
   // peak ‖θ̈‖ is the largest backward difference of θ̇ between rows of [0, T]
   double peak = 0;
@@ -132,6 +135,13 @@ TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
     if (r.trace[i - 1].t >= 0) peak = std::max(peak, (r.trace[i].dq - r.trace[i - 1].dq).norm() / sc.dt);
   EXPECT_DOUBLE_EQ(r.summary.metric("peak_joint_acceleration"), peak);
   EXPECT_DOUBLE_EQ(r.summary.metric("time_ok_s"), static_cast<double>(r.summary.status_counts[0]) * sc.dt);
+  EXPECT_EQ(r.summary.metric("time_unreachable_s"), 0);
+  EXPECT_DOUBLE_EQ(r.summary.metric("mean_error_reachable_m"), r.summary.metric("mean_error_m"));
+  // peak |θ̇ᵢ|/θ̇maxᵢ over the rows of [0, T]
+  double ratio = 0;
+  for (const auto& row : r.trace)
+    if (row.t >= 0) ratio = std::max(ratio, row.dq.cwiseAbs().cwiseQuotient(model->limits().velocity).maxCoeff());
+  EXPECT_DOUBLE_EQ(r.summary.metric("peak_joint_speed_ratio"), ratio);
 }
 
 }  // namespace
