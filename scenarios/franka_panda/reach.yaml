@@ -12,7 +12,7 @@ name: franka_panda_reach
 duration: 8        # s
 trajectory:
   type: line
-  from: [-0.0, 0.42, 0.52]   # m
+  from: [0.0, 0.42, 0.52]   # m
   to: [0.0, 0.8294, 0.7023]     # m
   period: 8        # s
 solvers: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]

@@ -12,7 +12,7 @@ name: kuka_iiwa14_reach
 duration: 8        # s
 trajectory:
   type: line
-  from: [-0.0, 0.47, 0.62]   # m
+  from: [0.0, 0.47, 0.62]   # m
   to: [0.0, 0.8715, 0.8421]     # m
   period: 8        # s
 solvers: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]

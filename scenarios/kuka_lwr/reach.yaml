@@ -12,7 +12,7 @@ name: kuka_lwr_reach
 duration: 8        # s
 trajectory:
   type: line
-  from: [-0.0, 0.47, 0.57]   # m
+  from: [0.0, 0.47, 0.57]   # m
   to: [0.0, 0.8036, 0.7542]     # m
   period: 8        # s
 solvers: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]

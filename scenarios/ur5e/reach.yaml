@@ -12,7 +12,7 @@ name: ur5e_reach
 duration: 8        # s
 trajectory:
   type: line
-  from: [-0.0, 0.47, 0.37]   # m
+  from: [0.0, 0.47, 0.37]   # m
   to: [0.0, 0.9321, 0.574]     # m
   period: 8        # s
 solvers: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
