@@ -1,5 +1,5 @@
 // Singular paths (issue 9): the arm's reach (sim/arm_reach.hpp), the scenarios/<robot>/reach.yaml
-// lines built on it, and every solver driven 5 cm beyond the reach and back.
+// and elbow.yaml lines built on it, and every solver driven 5 cm beyond the reach and back.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -63,6 +63,32 @@ TEST(ReachScenario, RunsFromInsideToFiveCentimetresBeyondTheReach) {
     EXPECT_NEAR(to.norm() - reach.radius, 0.05, 1e-3);
     EXPECT_LT(from.normalized().cross(to.normalized()).norm(), 1e-3);  // radial
     EXPECT_EQ(sc.solvers.size(), solver_catalog().size());
+  }
+}
+
+// elbow.yaml: the same ray, to just inside the reach: reachable throughout, through the
+// stretched elbow; every solver without NaN, the bounded ones within their limits.
+TEST(ElbowScenario, StaysJustInsideTheReachAndEverySolverRuns) {
+  for (const auto& robot : kRobots) {
+    SCOPED_TRACE(robot);
+    const Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/" + robot + "/elbow.yaml");
+    const auto model = shared_model(sc.model);
+    const ArmReach& reach = model->reach();
+    const double inside = reach.radius - (vec3(sc.trajectory_params, "to") - reach.shoulder).norm();
+    EXPECT_GT(inside, 0);
+    EXPECT_LT(inside, 2e-4);
+    if (robot != "kuka_lwr" && robot != "ur5e") continue;
+    for (const auto& name : sc.solvers) {
+      SCOPED_TRACE(name);
+      const RunResult r = run_kinematic(sc, *model, name);
+      EXPECT_NE(r.summary.status, "diverged") << r.failure;
+      for (const auto& row : r.trace) ASSERT_TRUE(row.q.allFinite() && row.dq.allFinite()) << row.t;
+      EXPECT_EQ(r.summary.metric("time_unreachable_s"), 0);
+      if (solver_entry(name).takes_bounds) {
+        EXPECT_EQ(r.summary.metric("position_limit_violations"), 0);
+        EXPECT_LE(r.summary.metric("peak_joint_speed_ratio"), 1 + 1e-9);
+      }
+    }
   }
 }
 
