@@ -87,8 +87,8 @@ def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
             if col == 0:
                 ax.set_ylabel(label)
     fig.suptitle("Every solver on every robot: Δr of eq. 31 and mean kinetic energy on each robot's figure-eight")
-    save(fig, "fig14_robots", [os.path.join(D, "robot_ur5e", "sweep.csv")], "robots")
-    IMG("figures/fig14_robots.png", "Δr (top, log) and mean ½θ̇ᵀHθ̇ (bottom) per solver, one column "
+    save(fig, "fig15_robots", [os.path.join(D, "robot_ur5e", "sweep.csv")], "robots")
+    IMG("figures/fig15_robots.png", "Δr (top, log) and mean ½θ̇ᵀHθ̇ (bottom) per solver, one column "
         "per robot (same solvers and colours in every panel).")
 
     H(2, "Robust to singularities?")
@@ -143,6 +143,6 @@ def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     axes[0].set_ylabel("‖θ̇‖ [rad/s] (log, floor 1e-4)")
     axes[0].legend(loc="upper left", fontsize=8)
     fig.suptitle("Robust to singularities? ‖θ̇‖ on reach (out to 5 cm beyond the reach at t = 4 s, and back)")
-    save(fig, "fig15_reach_speed", srcs, "reach speed")
-    IMG("figures/fig15_reach_speed.png", "‖θ̇‖ over time on reach, one panel per robot: the "
+    save(fig, "fig16_reach_speed", srcs, "reach speed")
+    IMG("figures/fig16_reach_speed.png", "‖θ̇‖ over time on reach, one panel per robot: the "
         "target leaves the reach around t = 4 s.")
