@@ -4,9 +4,10 @@
 set -euo pipefail
 
 # libqhull-dev: Debian's mujocoConfig.cmake lists /usr/include/libqhull_r as an include dir.
+# libconsole-bridge-dev: sim/src/urdf_robot.cpp catches urdfdom's error messages (console_bridge).
 packages=(
   build-essential cmake pkg-config
-  libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libcli11-dev libyaml-cpp-dev
+  libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libconsole-bridge-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
 )
 # Optional groups, requested by later stages (plots, renders, regression tools).
