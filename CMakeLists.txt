@@ -31,7 +31,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-# Orocos KDL, kdl_parser and urdfdom: the KDL peers (solvers/kdl) and the model tests.
+# urdfdom: robots given as a URDF alone (sim/src/urdf_robot.cpp), the KDL peers and the model tests.
+find_package(urdfdom REQUIRED)
+# Orocos KDL and kdl_parser: the KDL peers (solvers/kdl) and the model tests.
 # kdl_parser's CMake config runs `python3 -c "import ament_package"`: use Debian's python3, not
 # a pyenv one that may come first on PATH.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -40,10 +42,9 @@ endif()
 if(IKB_WITH_KDL)
   find_package(orocos_kdl QUIET)
   find_package(kdl_parser QUIET)
-  find_package(urdfdom QUIET)
-  if(NOT (orocos_kdl_FOUND AND kdl_parser_FOUND AND urdfdom_FOUND))
-    message(STATUS "ikbench: left out the KDL peers: orocos_kdl, kdl_parser or urdfdom not found "
-                   "(apt-get install liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev)")
+  if(NOT (orocos_kdl_FOUND AND kdl_parser_FOUND))
+    message(STATUS "ikbench: left out the KDL peers: orocos_kdl or kdl_parser not found "
+                   "(apt-get install liborocos-kdl-dev libkdl-parser-dev)")
     set(IKB_WITH_KDL OFF)
   endif()
 endif()

@@ -35,7 +35,7 @@ install(DIRECTORY ${CMAKE_BINARY_DIR}/core/include/ DESTINATION ${CMAKE_INSTALL_
 # Data: the binary looks for share/ikbench beside its bin/ (bench/cli/data_dir.cpp).
 set(IKB_INSTALL_DATADIR ${CMAKE_INSTALL_DATAROOTDIR}/ikbench)
 install(DIRECTORY models scenarios DESTINATION ${IKB_INSTALL_DATADIR})
-install(FILES scripts/report.py scripts/plot_figures.py scripts/figure_check.py
+install(FILES scripts/report.py scripts/report_robots.py scripts/plot_figures.py scripts/figure_check.py
   DESTINATION ${IKB_INSTALL_DATADIR}/scripts)
 
 set(ikb_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ikbench)

@@ -1,5 +1,6 @@
 # ikbench — the command-line interface.
-add_executable(ikbench main.cpp check_solver_command.cpp data_dir.cpp plugin_option.cpp report_command.cpp)
+add_executable(ikbench main.cpp check_solver_command.cpp data_dir.cpp plugin_option.cpp report_command.cpp
+  report_robots.cpp)
 target_link_libraries(ikbench PRIVATE ikb::runner ikb::contract CLI11::CLI11 ikb::options)
 if(IKB_WITH_RENDER)  # `ikbench render` and the report's stills
   target_link_libraries(ikbench PRIVATE ikb::render)

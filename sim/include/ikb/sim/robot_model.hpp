@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ikb/core/bounds.hpp"
+#include "ikb/sim/arm_reach.hpp"
 
 struct mjModel_;
 
@@ -18,6 +19,8 @@ class RobotModel {
   // loaded, or if the model is not a chain of n hinge joints (kMinDof ≤ n ≤ kMaxDof) with limits
   // and a custom numeric `velocity_limit` of size n.
   explicit RobotModel(const std::string& mjcf_path);
+  // Compiles MJCF text (a scene generated from a URDF); `label` names it in messages and path().
+  RobotModel(const std::string& label, const std::string& mjcf_text);
 
   const mjModel_* mj() const { return model_.get(); }
   const std::string& path() const { return path_; }
@@ -32,16 +35,20 @@ class RobotModel {
     return moving_[static_cast<std::size_t>(site)];
   }
   std::vector<std::string> site_names() const;
+  // The shoulder and stretched reach of the site `ee` (arm_reach.hpp; NaN without that site).
+  const ArmReach& reach() const { return reach_; }
 
  private:
   struct Deleter {
     void operator()(mjModel_* m) const;
   };
+  void check();  // the checks above, on model_, filling the limits and the joint names
   std::unique_ptr<mjModel_, Deleter> model_;
   std::string path_;
   JointLimits limits_;
   std::vector<std::string> joint_names_;
   std::vector<std::array<bool, kMaxDof>> moving_;  // per site
+  ArmReach reach_;
 };
 
 }  // namespace ikb
