@@ -14,6 +14,8 @@ packages=(
 [[ "${IKB_WITH_PERF:-1}" == 1 ]] && packages+=(valgrind libbenchmark-tools python3-scipy)
 # Fuzzing the parsers (scripts/fuzz.sh, the fuzz preset): clang-14 with libFuzzer.
 [[ "${IKB_WITH_FUZZ:-1}" == 1 ]] && packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
+# A single-node Slurm cluster for the `slurm` ctest (scripts/slurm-local.sh): munge + slurmctld + slurmd.
+[[ "${IKB_WITH_SLURM:-1}" == 1 ]] && packages+=(slurm-wlm munge)
 
 missing=()
 for p in "${packages[@]}"; do

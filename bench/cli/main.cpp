@@ -19,11 +19,11 @@
 #include "ikb/runner/run_checks.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/scenario.hpp"
-#include "ikb/runner/sweep.hpp"
 #include "ikb/runner/table.hpp"
 #include "ikb/sim/robot_model.hpp"
 #include "ikb/runner/registry.hpp"
 #include "report_command.hpp"
+#include "sweep_command.hpp"
 
 namespace {
 
@@ -95,28 +95,6 @@ int render_command(const RenderCliOptions& o) {
   return 0;
 }
 
-struct SweepOptions {
-  std::string file, out;
-  unsigned jobs = 0;
-};
-
-// Validates every case, then runs them on --jobs threads and writes DIR/sweep.csv (deterministic)
-// and DIR/sweep_timing.csv (the solve times).
-int sweep_command(const SweepOptions& o) {
-  const ikb::Sweep sweep = ikb::load_sweep(o.file);
-  const std::filesystem::path out =
-      o.out.empty() ? std::filesystem::path("out") / sweep.name : std::filesystem::path(o.out);
-  ikb::PublishedDir pub(out, "sweep");
-  const auto start = std::chrono::steady_clock::now();
-  const auto rows = ikb::run_sweep(sweep, o.jobs);
-  ikb::write_sweep(pub.path(), sweep, rows);
-  pub.commit();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("sweep %s (%s): %zu cases -> %s/sweep.csv, sweep_timing.csv in %.1f s\n", sweep.name.c_str(),
-              sweep.scenario_file.c_str(), sweep.cases.size(), out.string().c_str(), wall);
-  return 0;
-}
-
 // Solvers (name, description; with --params their declared parameters), or the trajectory types.
 int list_command(bool params, bool trajectories) {
   auto print_params = [](const std::vector<ikb::ParamSpec>& specs) {
@@ -180,15 +158,7 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-video", [&render](std::int64_t) { render.render.video = false; },
                        "Write only the PNG frames and the still (no ffmpeg needed)");
 
-  SweepOptions sweep;
-  auto* sweep_cmd = app.add_subcommand(
-      "sweep", "Run a scenario over the Cartesian product of parameter grids (a sweep file) on "
-               "several threads; write DIR/sweep.csv (one row per case, identical for any --jobs) "
-               "and DIR/sweep_timing.csv (solve times)");
-  sweep_cmd->add_option("file", sweep.file, "Sweep YAML file (e.g. scenarios/sweep_k.yaml)")->required();
-  sweep_cmd->add_option("--jobs", sweep.jobs, "Worker threads (default: the number of cores)")
-      ->check(CLI::Range(1u, 1024u));
-  sweep_cmd->add_option("--out", sweep.out, "Output folder (default: out/<sweep name>)");
+  const ikb::cli::SweepCommands sweeps = ikb::cli::add_sweep_commands(app);
 
   bool list_params = false, list_trajectories = false;
   auto* list_cmd = app.add_subcommand("list", "List the solvers with a one-line description");
@@ -224,7 +194,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run);
     if (*list_cmd) return list_command(list_params, list_trajectories);
     if (*schema_cmd) return std::fputs(ikb::metrics_schema_json().c_str(), stdout) < 0 ? 1 : 0;
-    if (*sweep_cmd) return sweep_command(sweep);
+    if (const int code = ikb::cli::run_sweep_commands(sweeps); code >= 0) return code;
     if (*render_cmd) return render_command(render);
     if (*report_cmd) return ikb::cli::report_command(report);
   } catch (const ikb::InputError& e) {

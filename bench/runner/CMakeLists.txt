@@ -1,6 +1,8 @@
 # ikb::runner — scenarios (YAML), the solver registry, the step builder, the control loops, the
 # metrics table, output files, sweeps, tables.
 add_library(ikb_runner
+  src/case_id.cpp
+  src/case_record.cpp
   src/metrics.cpp
   src/progress.cpp
   src/publish.cpp
@@ -11,8 +13,10 @@ add_library(ikb_runner
   src/run_checks.cpp
   src/run_dynamic.cpp
   src/scenario.cpp
+  src/shard.cpp
   src/step_builder.cpp
   src/sweep.cpp
+  src/sweep_dir.cpp
   src/table.cpp
   src/yaml_load.cpp)
 add_library(ikb::runner ALIAS ikb_runner)

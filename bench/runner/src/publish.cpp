@@ -111,10 +111,8 @@ std::string random_hex() {
 }
 
 std::string sibling(const fs::path& target, const char* kind) {
-  return "." + target.filename().string() + "." + kind + "-" + std::to_string(::getpid()) + "-" + random_hex();
+  return "." + target.filename().string() + "." + kind + temp_suffix();
 }
-
-bool pid_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
 [[noreturn]] void refuse(const fs::path& target, const std::string& what) {
   throw InputError(target.string() + ": " + what);
@@ -122,46 +120,77 @@ bool pid_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0)
 
 }  // namespace
 
-PublishedDir::PublishedDir(const fs::path& target, const std::string& what) {
+std::string temp_suffix() { return "-" + std::to_string(::getpid()) + "-" + random_hex(); }
+
+bool pid_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
+fs::path output_target(const fs::path& target) {
   std::error_code ec;
   const fs::path given = target.has_filename() ? target : target.parent_path();  // "out/" -> "out"
   fs::path t = fs::absolute(given, ec).lexically_normal();
   if (!t.has_filename()) t = t.parent_path();
-  const std::string name = t.filename().string();
   const fs::path cwd = fs::current_path(ec);
   const auto [end, ignored] = std::mismatch(t.begin(), t.end(), cwd.begin(), cwd.end());
-  if (given.filename() == "." || given.filename() == ".." || name.empty() || t == t.root_path() || end == t.end())
+  if (given.filename() == "." || given.filename() == ".." || t.filename().empty() || t == t.root_path() ||
+      end == t.end())
     refuse(target, "output folder: must name a folder that is not '.', '..', the root or a folder holding the "
                    "current one (it is replaced whole)");
+  return t;
+}
+
+OutputLock::OutputLock(const fs::path& t) {
+  path_ = t.parent_path() / ("." + t.filename().string() + ".lock");
+  for (int attempt = 0; attempt < 10 && fd_ < 0; ++attempt) {
+    const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) refuse(t, "cannot create output folder: cannot create " + path_.string() + ": " + std::strerror(errno));
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = {};
+      const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
+      ::close(fd);
+      refuse(t, "another ikbench (pid " + std::string(pid, n > 0 ? static_cast<std::size_t>(n) : 0) +
+                    ") is writing this folder; wait for it to finish or choose another output folder");
+    }
+    struct stat by_fd {}, by_path {};
+    if (::fstat(fd, &by_fd) == 0 && ::stat(path_.c_str(), &by_path) == 0 && by_fd.st_ino == by_path.st_ino &&
+        by_fd.st_dev == by_path.st_dev) {
+      fd_ = fd;  // still the file at that path (not one its last holder just unlinked)
+    } else {
+      ::close(fd);
+    }
+  }
+  if (fd_ < 0) refuse(t, "cannot lock " + path_.string());
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) { /* the pid is a courtesy */ }
+}
+
+OutputLock::~OutputLock() {
+  std::error_code ec;
+  fs::remove(path_, ec);  // while still holding it: the next writer's inode check sees this
+  ::close(fd_);
+}
+
+ScratchDir::ScratchDir(fs::path dir) : dir_(std::move(dir)) {
+  std::error_code ec;
+  if (!fs::create_directory(dir_, ec) || ec)
+    refuse(dir_, "cannot create a temporary folder" + (ec ? ": " + ec.message() : std::string()));
+  slot_ = register_for_signals(dir_);
+}
+
+ScratchDir::~ScratchDir() {
+  unregister(slot_);
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+}
+
+PublishedDir::PublishedDir(const fs::path& target, const std::string& what) {
+  std::error_code ec;
+  const fs::path t = output_target(target);
   target_ = t;
   const fs::path parent = t.parent_path();
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent))
     refuse(target, "cannot create output folder" + (ec ? ": " + ec.message() : std::string()));
-
-  // the lock (PARENT/.NAME.lock), flock()ed so that it dies with its holder
-  lock_path_ = parent / ("." + name + ".lock");
-  for (int attempt = 0; attempt < 10 && lock_fd_ < 0; ++attempt) {
-    const int fd = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0) refuse(target, "cannot create output folder: cannot create " + lock_path_.string() + ": " + std::strerror(errno));
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      char pid[32] = {};
-      const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
-      ::close(fd);
-      refuse(target, "another ikbench (pid " + std::string(pid, n > 0 ? static_cast<std::size_t>(n) : 0) +
-                         ") is writing this folder; wait for it to finish or choose another output folder");
-    }
-    struct stat by_fd {}, by_path {};
-    if (::fstat(fd, &by_fd) == 0 && ::stat(lock_path_.c_str(), &by_path) == 0 && by_fd.st_ino == by_path.st_ino &&
-        by_fd.st_dev == by_path.st_dev) {
-      lock_fd_ = fd;  // still the file at that path (not one its last holder just unlinked)
-    } else {
-      ::close(fd);
-    }
-  }
-  if (lock_fd_ < 0) refuse(target, "cannot lock " + lock_path_.string());
-  const std::string pid = std::to_string(::getpid());
-  if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0) { /* the pid is a courtesy */ }
+  lock_ = std::make_unique<OutputLock>(t);  // PARENT/.NAME.lock
 
   try {
     clean_leftovers();
@@ -242,11 +271,7 @@ void PublishedDir::release() {
   std::error_code ec;
   if (!committed_ && !tmp_.empty()) fs::remove_all(tmp_, ec);
   tmp_.clear();
-  if (lock_fd_ >= 0) {
-    fs::remove(lock_path_, ec);  // while still holding it: the next writer's inode check sees this
-    ::close(lock_fd_);
-    lock_fd_ = -1;
-  }
+  lock_.reset();
 }
 
 }  // namespace ikb

@@ -13,14 +13,14 @@ namespace ikb {
 double Summary::metric(const std::string& key) const { return values.at(metric_index(key)); }
 
 RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::string& solver_name,
-                        const StepHook& hook) {
+                        const StepHook& hook, TraceMode trace) {
   const SolverEntry& entry = solver_entry(solver_name);
   auto solver = make_solver(sc, solver_name);
   RobotData data(model);
   const bool accel = sc.level == Level::acceleration;
   StepBuilder builder(sc, model, data, sc.initial_posture);
   const StepCounts& n = builder.counts();
-  detail::RunRecorder rec(sc, model, solver_name, n.total);
+  detail::RunRecorder rec(sc, model, solver_name, n.total, trace);
 
   Problem p = builder.initial_problem();
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
@@ -49,10 +49,10 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
 }
 
 RunResult run(const Scenario& sc, const RobotModel& model, const std::string& solver,
-              const StepHook& hook) {
+              const StepHook& hook, TraceMode trace) {
   check_start(sc, model);
-  return sc.mode == Mode::dynamic ? run_dynamic(sc, model, solver, hook)
-                                  : run_kinematic(sc, model, solver, hook);
+  return sc.mode == Mode::dynamic ? run_dynamic(sc, model, solver, hook, trace)
+                                  : run_kinematic(sc, model, solver, hook, trace);
 }
 
 }  // namespace ikb

@@ -15,12 +15,14 @@ namespace ikb::detail {
 constexpr double kDivergedOutput = 1e6;
 
 // The trace, the metrics and the status tally of one run; everything allocated at set-up.
+// TraceMode::none: one row slot, reused by every step (the metrics read each row as it comes).
 class RunRecorder {
  public:
-  RunRecorder(const Scenario& sc, const RobotModel& model, const std::string& solver, long long steps)
-      : sc_(sc), solver_(solver),
+  RunRecorder(const Scenario& sc, const RobotModel& model, const std::string& solver, long long steps,
+              TraceMode trace = TraceMode::keep)
+      : sc_(sc), solver_(solver), keep_(trace == TraceMode::keep),
         metrics_(MetricContext{model.limits(), sc.dt, steps}) {
-    trace_.resize(static_cast<std::size_t>(steps));
+    trace_.resize(keep_ ? static_cast<std::size_t>(steps) : 1);
   }
 
   // One solve, timed (steady_clock around the call only). Returns false, and records the step
@@ -51,7 +53,8 @@ class RunRecorder {
   void record(double t, const JointVec& theta, const JointVec& qdot, const Eigen::Vector3d& x,
               const Eigen::Vector3d& xd, const JointMat& H_ke, const JointMat& M, double err_rot,
               const ServoSample* servo = nullptr) {
-    TraceRow& row = trace_[rows_++];
+    TraceRow& row = trace_[keep_ ? rows_ : 0];
+    ++rows_;
     row.t = t;
     row.q = theta;
     row.dq = qdot;
@@ -89,7 +92,7 @@ class RunRecorder {
   RunResult finish() {
     RunResult r;
     r.failure = failure_;
-    trace_.resize(rows_);
+    trace_.resize(keep_ ? rows_ : 0);
     r.trace = std::move(trace_);
     Summary& s = r.summary;
     s.solver = solver_;
@@ -113,6 +116,7 @@ class RunRecorder {
 
   const Scenario& sc_;
   std::string solver_;
+  bool keep_;
   MetricSet metrics_;
   std::vector<TraceRow> trace_;
   std::size_t rows_ = 0;

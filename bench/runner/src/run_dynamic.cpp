@@ -20,7 +20,7 @@
 namespace ikb {
 
 RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::string& solver_name,
-                      const StepHook& hook) {
+                      const StepHook& hook, TraceMode trace) {
   if (sc.level != Level::velocity)
     throw InputError(sc.file + ": mode: dynamic supports level: velocity only");
   const SolverEntry& entry = solver_entry(solver_name);
@@ -39,7 +39,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
   StepBuilder builder(sc, model, kin, sc.initial_posture);
   const int site = builder.site();
   const StepCounts& n = builder.counts();
-  detail::RunRecorder rec(sc, model, solver_name, n.total);
+  detail::RunRecorder rec(sc, model, solver_name, n.total, trace);
 
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
   Problem p = builder.initial_problem();

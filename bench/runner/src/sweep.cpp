@@ -13,11 +13,18 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
+#include <sstream>
+#include <iterator>
 #include <system_error>
 #include <thread>
 
 #include "ikb/core/error.hpp"
+#include "ikb/core/version.hpp"
+#include "ikb/runner/case_id.hpp"
 #include "ikb/runner/output.hpp"
+#include "ikb/runner/run_checks.hpp"
+#include "ikb/runner/sweep_dir.hpp"
 #include "ikb/runner/metrics.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "yaml_fields.hpp"
@@ -43,64 +50,38 @@ std::string yaml_text(const YAML::Node& n) {
   return e.c_str();
 }
 
-void append(std::string& out, double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, res.ptr);
-}
-
-void append_field(std::string& out, const std::string& v) {
-  if (v.find_first_of(",\"\n") == std::string::npos) {
-    out += v;
-    return;
-  }
-  out += '"';
-  for (char c : v) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-}
-
-// A swept value in the CSV: numbers in shortest round-trip form, anything else as written.
-void append_value(std::string& out, const std::string& v) {
-  double d = 0;
-  const auto res = std::from_chars(v.data(), v.data() + v.size(), d);
-  if (res.ec == std::errc() && res.ptr == v.data() + v.size() && std::isfinite(d))
-    append(out, d);
-  else
-    append_field(out, v);
-}
-
 class Progress {
  public:
-  Progress(std::size_t total, bool enabled)
-      : total_(total), enabled_(enabled && total > 0), tty_(isatty(STDERR_FILENO) == 1),
+  // `total` cases to run now; `before` already done (skipped), counted in the totals shown.
+  Progress(std::size_t total, bool enabled, std::size_t before = 0)
+      : total_(total), before_(before), enabled_(enabled && total > 0), tty_(isatty(STDERR_FILENO) == 1),
         start_(std::chrono::steady_clock::now()) {}
 
   void done(std::size_t n) {
     if (!enabled_) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(n) / elapsed : 0.0;
     const double eta = elapsed / static_cast<double>(n) * static_cast<double>(total_ - n);
+    const std::size_t all = before_ + total_, shown = before_ + n;
     if (tty_) {
       constexpr int kWidth = 30;
-      const int fill = static_cast<int>(kWidth * n / total_);
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu cases, %.1f s, ETA %.1f s ", std::string(fill, '#').c_str(),
-                   std::string(kWidth - fill, '.').c_str(), n, total_, elapsed, eta);
+      const int fill = static_cast<int>(kWidth * shown / all);
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu cases, %.2f cases/s, %.1f s, ETA %.1f s ", std::string(fill, '#').c_str(),
+                   std::string(kWidth - fill, '.').c_str(), shown, all, rate, elapsed, eta);
       if (n == total_) std::fputc('\n', stderr);
     } else {
       const std::size_t tenth = n * 10 / total_;
       if (tenth > last_tenth_) {
         last_tenth_ = tenth;
-        std::fprintf(stderr, "sweep: %zu/%zu cases (%zu %%), %.1f s, ETA %.1f s\n", n, total_, n * 100 / total_,
-                     elapsed, eta);
+        std::fprintf(stderr, "sweep: %zu/%zu cases (%zu %%), %.2f cases/s, %.1f s, ETA %.1f s\n", shown, all,
+                     shown * 100 / all, rate, elapsed, eta);
       }
     }
     std::fflush(stderr);
   }
 
  private:
-  std::size_t total_;
+  std::size_t total_, before_;
   bool enabled_, tty_;
   std::size_t last_tenth_ = 0;
   std::chrono::steady_clock::time_point start_;
@@ -124,6 +105,10 @@ Sweep load_sweep(const std::string& path) {
     f.number("duration", d, [](double v) { return v > 0; }, "a finite number > 0 (s)");
     base.emplace_back("duration", yaml_text(f.child("duration")));
   }
+  std::string trace = "none";
+  f.string("trace", trace, {"none", "csv"});
+  sw.traces = trace == "csv";
+  sw.file_hash = file_hash(path);
   if (!f.has("grid")) f.fail(root, "grid", "required: a mapping of dotted scenario keys to lists of values");
   const YAML::Node grid = f.child("grid");
   f.finish();
@@ -207,6 +192,7 @@ Sweep load_sweep(const std::string& path) {
       throw InputError(culprit + ": " + e.what());
     }
     sc.solver = sc.values[solver_dim];
+    sc.id = case_id(sc.scenario, sc.solver);
     sw.cases.push_back(std::move(sc));
     for (std::size_t d = values.size(); d-- > 0;) {  // the last key varies fastest
       if (++idx[d] < values[d].size()) break;
@@ -216,30 +202,23 @@ Sweep load_sweep(const std::string& path) {
   return sw;
 }
 
-std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress) {
-  const std::size_t n = sweep.cases.size();
-  std::map<std::string, std::shared_ptr<const RobotModel>> models;  // each compiled once
-  for (const auto& c : sweep.cases) {
-    auto& m = models[c.scenario.model];
-    if (!m) m = shared_model(c.scenario.model);
-    m->site_id(c.scenario.site);  // unknown site: fail before running anything
-  }
+namespace {
+
+// Calls work(i) for every i in [0, n) on `jobs` threads (0: one per core), then done() under a
+// lock. The first exception stops the other workers (after their current case) and is rethrown.
+template <class Work, class Done>
+void parallel_cases(std::size_t n, unsigned jobs, Work work, Done done) {
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(n, 1)));
-
-  std::vector<Summary> rows(n);
   std::atomic<std::size_t> next{0};
-  std::mutex done_mutex;  // only the progress count, once per case
-  std::size_t done = 0;
-  Progress bar(n, progress);
+  std::mutex done_mutex;
   std::exception_ptr error;
   auto worker = [&] {
     for (;;) {
       const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
       if (i >= n) return;
       try {
-        const SweepCase& c = sweep.cases[i];
-        rows[i] = run(c.scenario, *models.at(c.scenario.model), c.solver).summary;  // trace dropped here
+        work(i);
       } catch (...) {
         std::lock_guard lock(done_mutex);
         if (!error) error = std::current_exception();
@@ -247,7 +226,7 @@ std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress)
         return;
       }
       std::lock_guard lock(done_mutex);
-      bar.done(++done);
+      done(i);
     }
   };
   std::vector<std::thread> threads;
@@ -255,69 +234,63 @@ std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress)
   worker();
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
-  return rows;
 }
 
-namespace {
-
-// The descriptors of a summary, as in summary.json (solver, scenario, trajectory, k, period_s,
-// dt, duration, status).
-void append_descriptors(std::string& out, const Summary& s) {
-  append_field(out, s.solver), out += ',';
-  append_field(out, s.scenario), out += ',';
-  append_field(out, s.trajectory), out += ',';
-  append(out, s.k), out += ',';
-  append(out, s.period_s), out += ',';
-  append(out, s.dt), out += ',';
-  append(out, s.duration), out += ',';
-  append_field(out, s.status);
-}
-
-// The metrics of the table whose machine_dependent flag is `timing`, as CSV (",v1,v2...").
-void append_metrics(std::string& out, const Summary& s, bool timing) {
-  const auto table = metric_table();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    if (table[i].machine_dependent != timing) continue;
-    out += ',';
-    if (table[i].kind == MetricKind::count) out += std::to_string(static_cast<long long>(s.values.at(i)));
-    else append(out, s.values.at(i));
+// Each distinct model of the cases, compiled once (shared_model); an unknown site or a start
+// outside the limits fails here, before anything runs.
+std::map<std::string, std::shared_ptr<const RobotModel>> case_models(const Sweep& sweep,
+                                                                     const std::vector<std::size_t>& cases) {
+  std::map<std::string, std::shared_ptr<const RobotModel>> models;
+  for (const std::size_t i : cases) {
+    const Scenario& sc = sweep.cases[i].scenario;
+    auto& m = models[sc.model];
+    if (!m) m = shared_model(sc.model);
+    m->site_id(sc.site);
+    check_start(sc, *m);
   }
+  return models;
 }
 
-std::string metric_header(bool timing) {
+std::string keys_csv(const std::vector<std::string>& keys) {
   std::string out;
-  for (const auto& m : metric_table())
-    if (m.machine_dependent == timing) out += "," + m.key;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (i) out += ',';
+    append_csv_field(out, keys[i]);
+  }
   return out;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 }  // namespace
 
-std::string sweep_csv(const Sweep& sweep, const std::vector<Summary>& rows) {
-  std::string out;
-  for (const auto& k : sweep.keys) append_field(out, k), out += ',';
-  out += "solver,scenario,trajectory,k,period_s,dt,duration,status" + metric_header(false) + "\n";
-  for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i) {
-    for (const auto& v : sweep.cases[i].values) append_value(out, v), out += ',';
-    append_descriptors(out, rows[i]);
-    append_metrics(out, rows[i], false);
-    out += '\n';
-  }
-  return out;
+std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress) {
+  const std::size_t n = sweep.cases.size();
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  const auto models = case_models(sweep, all);
+  std::vector<Summary> rows(n);
+  Progress bar(n, progress);
+  std::size_t done = 0;
+  parallel_cases(
+      n, jobs,
+      [&](std::size_t i) {
+        const SweepCase& c = sweep.cases[i];
+        rows[i] = run(c.scenario, *models.at(c.scenario.model), c.solver, {}, TraceMode::none).summary;
+      },
+      [&](std::size_t) { bar.done(++done); });
+  return rows;
 }
 
-std::string sweep_timing_csv(const Sweep& sweep, const std::vector<Summary>& rows) {
-  std::string out = "case,";
-  for (const auto& k : sweep.keys) append_field(out, k), out += ',';
-  out += "solver" + metric_header(true) + "\n";
-  for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i) {
-    out += std::to_string(i) + ',';
-    for (const auto& v : sweep.cases[i].values) append_value(out, v), out += ',';
-    append_field(out, rows[i].solver);
-    append_metrics(out, rows[i], true);
-    out += '\n';
-  }
-  return out;
+std::string sweep_csv(const Sweep& sweep, const std::vector<Summary>& rows) {
+  const SweepGrid grid = sweep_grid(sweep);
+  std::map<std::string, CaseRecord> records;
+  for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i)
+    records.emplace(sweep.cases[i].id, record_of(sweep.cases[i].id, rows[i]));
+  return sweep_tables(grid, records).csv;
 }
 
 void prepare_sweep_dir(const fs::path& dir) {
@@ -333,8 +306,309 @@ void prepare_sweep_dir(const fs::path& dir) {
 }
 
 void write_sweep(const fs::path& dir, const Sweep& sweep, const std::vector<Summary>& rows) {
-  write_file_atomic(dir / "sweep.csv", sweep_csv(sweep, rows));
-  write_file_atomic(dir / "sweep_timing.csv", sweep_timing_csv(sweep, rows));
+  const SweepGrid grid = sweep_grid(sweep);
+  std::map<std::string, CaseRecord> records;
+  for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i)
+    records.emplace(sweep.cases[i].id, record_of(sweep.cases[i].id, rows[i]));
+  const SweepTables t = sweep_tables(grid, records);
+  write_file_atomic(dir / "sweep.csv", t.csv);
+  write_file_atomic(dir / "sweep_timing.csv", t.timing);
+}
+
+SweepGrid sweep_grid(const Sweep& sweep) {
+  SweepGrid g;
+  g.keys = sweep.keys;
+  g.points.reserve(sweep.cases.size());
+  for (const auto& c : sweep.cases) {
+    GridPoint p;
+    p.id = c.id;
+    for (std::size_t d = 0; d < c.values.size(); ++d) {
+      if (d) p.values += ',';
+      append_csv_value(p.values, c.values[d]);
+    }
+    g.points.push_back(std::move(p));
+  }
+  return g;
+}
+
+std::string grid_csv(const SweepGrid& g) {
+  std::string out = "id," + keys_csv(g.keys) + "\n";
+  for (const auto& p : g.points) out += p.id + "," + p.values + "\n";
+  return out;
+}
+
+SweepGrid parse_grid_csv(const std::string& text, const std::string& file) {
+  SweepGrid g;
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("id,", 0) != 0) throw InputError(file + ": not a grid.csv (no 'id,' header)");
+  // the keys: split the header (keys never hold a quote: they are dotted scenario keys)
+  std::string rest = line.substr(3);
+  for (std::size_t start = 0;;) {
+    const auto comma = rest.find(',', start);
+    g.keys.push_back(rest.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    const auto comma = line.find(',');
+    if (comma != 16) throw InputError(file + ":" + std::to_string(n) + ": expected a 16-digit case id, then the values");
+    g.points.push_back({line.substr(0, 16), line.substr(17)});
+  }
+  return g;
+}
+
+SweepManifest sweep_manifest(const Sweep& sweep, const SweepGrid& grid, const Shard& shard) {
+  SweepManifest m;
+  m.version = kVersion;
+  m.name = sweep.name;
+  m.file = sweep.file;
+  m.file_hash = sweep.file_hash;
+  m.grid_hash = hex16(fnv1a64(grid_csv(grid)));
+  m.cases = grid.points.size();
+  std::set<std::string> ids;
+  for (const auto& p : grid.points) ids.insert(p.id);
+  m.unique = ids.size();
+  m.shard = shard;
+  return m;
+}
+
+std::string manifest_text(const SweepManifest& m) {
+  return "ikbench-sweep 1\nversion " + m.version + "\nname " + m.name + "\nfile " + m.file + "\nfile_hash " +
+         m.file_hash + "\ngrid_hash " + m.grid_hash + "\ncases " + std::to_string(m.cases) + "\nunique " +
+         std::to_string(m.unique) + "\nshard " + m.shard.text() + "\n";
+}
+
+SweepManifest parse_manifest(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != "ikbench-sweep 1")
+    throw InputError(file + ": not a sweep manifest (first line is not 'ikbench-sweep 1')");
+  SweepManifest m;
+  std::set<std::string> seen;
+  while (std::getline(in, line)) {
+    const auto sp = line.find(' ');
+    const std::string key = line.substr(0, sp), v = sp == std::string::npos ? "" : line.substr(sp + 1);
+    seen.insert(key);
+    if (key == "version") m.version = v;
+    else if (key == "name") m.name = v;
+    else if (key == "file") m.file = v;
+    else if (key == "file_hash") m.file_hash = v;
+    else if (key == "grid_hash") m.grid_hash = v;
+    else if (key == "cases") m.cases = std::strtoull(v.c_str(), nullptr, 10);
+    else if (key == "unique") m.unique = std::strtoull(v.c_str(), nullptr, 10);
+    else if (key == "shard") m.shard = parse_shard(v, file + ": shard");
+    else throw InputError(file + ": unknown line '" + key + "'");
+  }
+  for (const char* k : {"version", "name", "file_hash", "grid_hash", "shard"})
+    if (!seen.count(k)) throw InputError(file + ": " + k + ": missing");
+  return m;
+}
+
+SweepTables sweep_tables(const SweepGrid& grid, const std::map<std::string, CaseRecord>& records) {
+  SweepTables t;
+  const std::string keys = keys_csv(grid.keys);
+  t.csv = keys + "," + result_columns() + "\n";
+  t.timing = "case," + keys + ",solver" + timing_columns() + "\n";
+  std::string failed;
+  for (std::size_t i = 0; i < grid.points.size(); ++i) {
+    const GridPoint& p = grid.points[i];
+    const auto it = records.find(p.id);
+    if (it == records.end()) throw InputError("case " + p.id + " (" + p.values + "): no result (internal)");
+    const CaseRecord& r = it->second;
+    t.csv += p.values + "," + r.row + "\n";
+    t.timing += std::to_string(i) + "," + p.values + "," + r.timing + "\n";
+    if (r.failed) {
+      ++t.failed_cases;
+      failed += p.id + "," + p.values + ",";
+      append_csv_field(failed, r.error);
+      failed += "\n";
+    }
+  }
+  if (t.failed_cases) t.failed = "id," + keys + ",error\n" + failed;
+  return t;
+}
+
+namespace {
+
+void write_tables(const SweepDir& dir, const SweepTables& t) {
+  dir.write_file("sweep.csv", t.csv);
+  dir.write_file("sweep_timing.csv", t.timing);
+  if (t.failed_cases) dir.write_file("failed.csv", t.failed);
+  else dir.remove_file("failed.csv");
+}
+
+}  // namespace
+
+SweepReport run_sweep_in(const Sweep& sweep, const fs::path& out, const SweepRunOptions& o) {
+  SweepReport rep;
+  const SweepGrid grid = sweep_grid(sweep);
+  rep.grid_points = grid.points.size();
+  // the distinct cases (first grid point of each id), their costs and this shard's share
+  std::vector<std::size_t> unique;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < sweep.cases.size(); ++i)
+    if (seen.insert(sweep.cases[i].id).second) unique.push_back(i);
+  rep.unique_cases = unique.size();
+  std::vector<double> costs;
+  for (const std::size_t i : unique) costs.push_back(case_cost(sweep.cases[i].scenario, sweep.cases[i].solver));
+  const std::vector<std::size_t> shard_of = split_cases(costs, o.shard.count);
+  std::vector<std::size_t> mine;
+  for (std::size_t u = 0; u < unique.size(); ++u)
+    if (shard_of[u] == o.shard.index) mine.push_back(unique[u]);
+  rep.in_shard = mine.size();
+  const auto models = case_models(sweep, mine);  // set-up errors before the folder is touched
+
+  SweepDir dir(out, o.fresh);
+  dir.write_file("grid.csv", grid_csv(grid));
+  dir.write_file("sweep.manifest", manifest_text(sweep_manifest(sweep, grid, o.shard)));
+  std::map<std::string, CaseRecord> records = dir.read_cases();
+  std::vector<std::size_t> todo;
+  for (const std::size_t i : mine) {
+    const auto it = records.find(sweep.cases[i].id);
+    if (it == records.end()) todo.push_back(i);
+    else if (!it->second.failed) ++rep.skipped_done;
+    else if (o.retry_failed) todo.push_back(i);
+    else ++rep.skipped_failed;
+  }
+  if (rep.skipped_done || rep.skipped_failed)
+    std::fprintf(stderr, "sweep: %zu of %zu cases already in %s/cases (skipped)%s\n",
+                 rep.skipped_done + rep.skipped_failed, mine.size(), dir.path().c_str(),
+                 rep.skipped_failed ? (", " + std::to_string(rep.skipped_failed) +
+                                       " of them failed before: --retry-failed runs them again").c_str()
+                                    : "");
+  Progress bar(todo.size(), o.progress, mine.size() - todo.size());
+  std::size_t done = 0;
+  std::vector<CaseRecord> results(todo.size());
+  parallel_cases(
+      todo.size(), o.jobs,
+      [&](std::size_t k) {
+        const SweepCase& c = sweep.cases[todo[k]];
+        try {
+          const RunResult r = run(c.scenario, *models.at(c.scenario.model), c.solver, {},
+                                  sweep.traces ? TraceMode::keep : TraceMode::none);
+          if (sweep.traces) dir.write_trace(c.id, r);
+          results[k] = record_of(c.id, r.summary);
+        } catch (const std::exception& e) {
+          results[k] = failed_record(c.id, c.scenario, c.solver, e.what());
+        }
+        dir.write_case(results[k]);
+      },
+      [&](std::size_t k) {
+        rep.ran += 1;
+        rep.failed_now += results[k].failed;
+        bar.done(++done);
+      });
+  for (auto& r : results) records[r.id] = std::move(r);
+  if (o.shard.whole()) {
+    const SweepTables t = sweep_tables(grid, records);
+    write_tables(dir, t);
+    rep.failed_cases = t.failed_cases;
+    rep.wrote_tables = true;
+  }
+  return rep;
+}
+
+SweepReport merge_sweeps(const std::vector<fs::path>& inputs, const fs::path& out) {
+  if (inputs.empty()) throw InputError("merge: give at least one sweep folder");
+  struct Input {
+    fs::path dir;
+    SweepManifest manifest;
+    std::map<std::string, CaseRecord> cases;
+  };
+  std::vector<Input> in;
+  SweepGrid grid;
+  for (const auto& d : inputs) {
+    const fs::path mf = d / "sweep.manifest";
+    if (!fs::is_regular_file(mf))
+      throw InputError(d.string() + ": not a sweep folder (no sweep.manifest): give the --out folders of "
+                       "`ikbench sweep FILE --shard I/N`");
+    Input x{d, parse_manifest(read_text(mf), mf.string()), {}};
+    if (x.manifest.version != kVersion)
+      throw InputError(mf.string() + ": version: written by ikbench " + x.manifest.version + ", this is " + kVersion +
+                       ": merge with the version that ran the shards");
+    if (!in.empty()) {
+      const SweepManifest& a = in.front().manifest;
+      const SweepManifest& b = x.manifest;
+      const std::string vs = " differs from " + (in.front().dir / "sweep.manifest").string() + "'s";
+      if (b.file_hash != a.file_hash || b.name != a.name)
+        throw InputError(mf.string() + ": file_hash: the sweep file (" + b.name + ", " + b.file_hash + ")" + vs + " (" +
+                         a.name + ", " + a.file_hash + "): shards of different sweeps");
+      if (b.grid_hash != a.grid_hash)
+        throw InputError(mf.string() + ": grid_hash " + b.grid_hash + vs + " " + a.grid_hash +
+                         ": the same sweep file resolved to other cases (a scenario or model changed between shards)");
+      if (b.shard.count != a.shard.count)
+        throw InputError(mf.string() + ": shard " + b.shard.text() + vs + " " + a.shard.text() +
+                         ": every input must be a shard of the same split");
+      for (const auto& y : in)
+        if (y.manifest.shard.index == b.shard.index)
+          throw InputError(mf.string() + ": shard " + b.shard.text() + " given twice (also " + y.dir.string() + ")");
+    } else {
+      grid = parse_grid_csv(read_text(d / "grid.csv"), (d / "grid.csv").string());
+      if (hex16(fnv1a64(grid_csv(grid))) != x.manifest.grid_hash)
+        throw InputError((d / "grid.csv").string() + ": does not match its sweep.manifest's grid_hash");
+    }
+    x.cases = read_case_files(d);
+    in.push_back(std::move(x));
+  }
+  // every distinct case of the grid exactly once over the inputs
+  std::map<std::string, const GridPoint*> first;
+  for (const auto& p : grid.points) first.emplace(p.id, &p);
+  std::string missing, duplicated;
+  std::size_t n_missing = 0, n_dup = 0;
+  std::map<std::string, CaseRecord> records;
+  std::map<std::string, const Input*> source;
+  for (const auto& [id, p] : first) {
+    std::vector<const Input*> where;
+    for (const auto& x : in)
+      if (x.cases.count(id)) where.push_back(&x);
+    if (where.empty() && n_missing++ < 10) missing += "\n  " + id + " (" + p->values + ")";
+    if (where.size() > 1 && n_dup++ < 10) {
+      duplicated += "\n  " + id + " (" + p->values + ") in";
+      for (const auto* x : where) duplicated += " " + x->dir.string();
+    }
+    if (where.size() == 1) {
+      records.emplace(id, where.front()->cases.at(id));
+      source.emplace(id, where.front());
+    }
+  }
+  if (n_missing || n_dup) {
+    std::string msg = "merge: ";
+    if (n_missing)
+      msg += std::to_string(n_missing) + " of " + std::to_string(first.size()) + " cases missing (id (" +
+             keys_csv(grid.keys) + ")):" + missing + (n_missing > 10 ? "\n  ..." : "") + "\n";
+    if (n_dup) msg += std::to_string(n_dup) + " cases in more than one input:" + duplicated + (n_dup > 10 ? "\n  ..." : "") + "\n";
+    msg += "run the missing shards (or resume them), or leave out the folder that repeats one";
+    throw InputError(msg);
+  }
+  SweepReport rep;
+  rep.grid_points = grid.points.size();
+  rep.unique_cases = first.size();
+  const fs::path target = output_target(out);
+  SweepDir dir(out, false);
+  const auto have = dir.read_cases();
+  for (const auto& [id, x] : source) {
+    if (have.count(id)) continue;  // already there (OUT is an input, or merged before)
+    const fs::path src = fs::absolute(x->dir / "cases" / (id + ".case")), link = dir.path() / "cases" / (".tmp" + temp_suffix() + ".case");
+    std::error_code ec;
+    fs::create_hard_link(src, link, ec);
+    if (!ec) fs::rename(link, dir.path() / "cases" / (id + ".case"), ec);
+    if (ec) {
+      fs::remove(link, ec);
+      dir.write_case(records.at(id));  // another filesystem: written anew
+    }
+  }
+  SweepManifest m = in.front().manifest;
+  m.shard = Shard{};
+  dir.write_file("grid.csv", grid_csv(grid));
+  dir.write_file("sweep.manifest", manifest_text(m));
+  const SweepTables t = sweep_tables(grid, records);
+  write_tables(dir, t);
+  rep.failed_cases = t.failed_cases;
+  rep.wrote_tables = true;
+  rep.in_shard = first.size();
+  (void)target;
+  return rep;
 }
 
 }  // namespace ikb

@@ -12,11 +12,51 @@
 // A target that exists must be a folder this program wrote (it holds the marker file
 // .ikbench-output) or an empty folder; anything else is refused, never deleted.
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace ikb {
 
 inline constexpr const char* kOutputMarker = ".ikbench-output";
+
+// `target` absolute and lexically normal; InputError if it is '.', '..', the root or a folder
+// holding the current one (output folders are replaced or cleaned whole).
+std::filesystem::path output_target(const std::filesystem::path& target);
+
+// The writer's lock of an output folder: PARENT/.NAME.lock, flock()ed (it dies with its holder),
+// holding the holder's pid. Throws InputError naming that pid if another process holds it.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::filesystem::path& target);  // target: from output_target()
+  ~OutputLock();  // unlinks the lock file while still holding it, then closes it
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
+// A folder of this process's temporary files, removed whole by SIGINT, SIGTERM and SIGHUP (the
+// process then ends as the signal would have) and by the destructor. Its name should carry the
+// pid, so that a later writer can tell a dead process's leftover.
+class ScratchDir {
+ public:
+  explicit ScratchDir(std::filesystem::path dir);  // creates it; throws InputError
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  int slot_ = -1;
+};
+
+// "-PID-RANDOM": the suffix of temporary names (PublishedDir's and the sweep folders').
+std::string temp_suffix();
+// Whether a process of that id runs on this machine.
+bool pid_alive(long pid);
 
 class PublishedDir {
  public:
@@ -36,8 +76,8 @@ class PublishedDir {
   void clean_leftovers() const;
   void release();
 
-  std::filesystem::path target_, tmp_, lock_path_;
-  int lock_fd_ = -1;
+  std::filesystem::path target_, tmp_;
+  std::unique_ptr<OutputLock> lock_;
   int slot_ = -1;  // in the signal handler's table
   bool committed_ = false;
 };

@@ -65,10 +65,15 @@ struct StepView {
 };
 using StepHook = std::function<void(const StepView&)>;
 
+// Whether a run keeps its trace (RunResult::trace). Without it the loop writes every row into
+// one reused slot: the summary is the same (the metrics stream), and the run needs no memory per
+// step for the trace (sweeps: `trace: none`).
+enum class TraceMode { keep, none };
+
 // Throws InputError for set-up problems (unknown solver or site); never throws in the loop.
 // `hook`, if set, is called at every control step (e.g. to record the problems for benchmarks).
 RunResult run_kinematic(const Scenario& scenario, const RobotModel& model, const std::string& solver,
-                        const StepHook& hook = {});
+                        const StepHook& hook = {}, TraceMode trace = TraceMode::keep);
 
 // Dynamic mode (`mode: dynamic`, bench/runner/src/run_dynamic.cpp). Each control step:
 //   θ_m = measured θ (physics), θ_s = θ_m + n, n ~ N(0, noise_std²) per joint from
@@ -82,10 +87,10 @@ RunResult run_kinematic(const Scenario& scenario, const RobotModel& model, const
 // Velocity level only (acceleration level: InputError). Throws InputError if the model has no
 // joint servos (one affine actuator per joint, as in models/kuka_lwr/scene.xml).
 RunResult run_dynamic(const Scenario& scenario, const RobotModel& model, const std::string& solver,
-                      const StepHook& hook = {});
+                      const StepHook& hook = {}, TraceMode trace = TraceMode::keep);
 
 // run_kinematic or run_dynamic, by scenario.mode.
 RunResult run(const Scenario& scenario, const RobotModel& model, const std::string& solver,
-              const StepHook& hook = {});
+              const StepHook& hook = {}, TraceMode trace = TraceMode::keep);
 
 }  // namespace ikb

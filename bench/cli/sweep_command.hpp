@@ -1,0 +1,43 @@
+#pragma once
+// `ikbench sweep` and `ikbench merge` (bench/cli/sweep_command.cpp), and the Slurm job array
+// `ikbench sweep --slurm` writes (slurm_script.cpp). main.cpp adds them and dispatches to them.
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ikb::cli {
+
+struct SweepCliOptions {
+  std::string file, out, shard = "0/1";
+  unsigned jobs = 0;
+  bool fresh = false, retry_failed = false;
+  bool slurm = false, submit = false;
+  unsigned array_size = 0;  // 0: min(10, cases)
+  std::string partition, time;
+};
+
+struct MergeCliOptions {
+  std::vector<std::string> dirs;
+  std::string out;
+};
+
+struct SweepCommands {
+  CLI::App* sweep = nullptr;
+  CLI::App* merge = nullptr;
+  std::shared_ptr<SweepCliOptions> sweep_options = std::make_shared<SweepCliOptions>();
+  std::shared_ptr<MergeCliOptions> merge_options = std::make_shared<MergeCliOptions>();
+};
+
+SweepCommands add_sweep_commands(CLI::App& app);
+// The exit status of the command given, or -1 if it was neither sweep nor merge. Throws
+// InputError for bad input.
+int run_sweep_commands(const SweepCommands& commands);
+
+// Writes DIR/slurm/array.sbatch (one array task per shard) and DIR/slurm/merge.sbatch (the merge,
+// to be submitted with --dependency=afterok:<array job>); with `submit`, submits both with sbatch
+// and prints the job ids.
+int slurm_command(const SweepCliOptions& options, const std::string& sweep_name, std::size_t cases);
+
+}  // namespace ikb::cli
