@@ -89,3 +89,7 @@ set_tests_properties(fuzz.regressions PROPERTIES LABELS bad_inputs TIMEOUT 300)
 add_test(NAME faults.output_folders COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/tests/faults/run_faults.py
   --ikbench $<TARGET_FILE:ikbench>)
 set_tests_properties(faults.output_folders PROPERTIES LABELS faults TIMEOUT 600)
+# Sweeps through a real single-node Slurm (issue 11): a 4-shard job array and its merge give the
+# single-process sweep.csv. Skipped (77) without slurm-wlm/munge or root.
+add_test(NAME slurm.sweep_array COMMAND bash ${IKB_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh $<TARGET_FILE:ikbench>)
+set_tests_properties(slurm.sweep_array PROPERTIES LABELS slurm TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -11,6 +11,7 @@
 
 #include "ikb/core/error.hpp"
 #include "ikb/runner/output.hpp"
+#include "ikb/runner/sweep_dir.hpp"
 #include "sweep_command.hpp"
 
 namespace ikb::cli {
@@ -53,6 +54,7 @@ int slurm_command(const SweepCliOptions& o, const std::string& name, std::size_t
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw InputError("--slurm: cannot find this ikbench binary's path: " + ec.message());
   const fs::path file = fs::absolute(o.file).lexically_normal();
+  { SweepDir checked(dir, false); }  // DIR: a sweep folder (marker), not another writer's
   fs::create_directories(dir / "slurm" / "logs", ec);
   if (ec) throw InputError((dir / "slurm").string() + ": cannot create: " + ec.message());
   const std::string jobs = o.jobs ? std::to_string(o.jobs) : "1";
