@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Fault scenarios for the output folders of run, sweep, render and report (ctest faults.*).
 
-Each publishes its folder whole (bench/runner/include/ikb/runner/publish.hpp): a rerun replaces
+Sweep folders are durable (bench/runner/include/ikb/runner/sweep_dir.hpp): SIGTERM or kill -9
+half-way, then a rerun, runs only the missing cases and gives the bytes of an uninterrupted run;
+a killed shard is rerun and merged; a second sweep into the same folder is refused. The others
+publish their folder whole (bench/runner/include/ikb/runner/publish.hpp): a rerun replaces
 the old folder (no stale solver folders), SIGINT/SIGTERM leave no temporary folder and the old
 result intact, kill -9 leaves a temporary folder that the next start removes, and a second writer
 of the same folder is refused. Usage: run_faults.py --ikbench BIN [--only NAME]. Exit 0 if all pass.
@@ -158,10 +161,112 @@ def interrupt_fresh(d, args, sig, name="out", delay=0.3):
     check(debris(d, name) == [] and not (d / name).exists(), f"left {debris(d, name)}")
 
 
-def t_sigterm_sweep(d):
+def sweep_file(d, duration=20, ks=(0.1, 0.2, 0.3, 0.4, 0.5, 0.6)):
     w = d / "w.yaml"
-    w.write_text(f"scenario: {ROOT}/scenarios/figure8.yaml\nduration: 20\ngrid:\n  trajectory.k: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]\n  solver: [qp-pdnn, dls]\n")
-    interrupt_fresh(d, ["sweep", str(w), "--jobs", "2"], signal.SIGTERM)
+    w.write_text(f"scenario: {ROOT}/scenarios/figure8.yaml\nduration: {duration}\ngrid:\n"
+                 f"  trajectory.k: [{', '.join(map(str, ks))}]\n  solver: [qp-pdnn, dls]\n")
+    return str(w)
+
+
+def cases(d, name="out"):
+    c = d / name / "cases"
+    return sorted(p.name for p in c.iterdir() if p.suffix == ".case") if c.exists() else []
+
+
+def sweep_temps(d, name="out"):
+    """Temporary files or folders inside a sweep folder (there must be none after any start)."""
+    return sorted(str(p.relative_to(d)) for p in (d / name).rglob("*") if ".tmp" in p.name) if (d / name).exists() else []
+
+
+def wait_for_cases(d, p, n, name="out", timeout=120):
+    end = time.time() + timeout
+    while time.time() < end and p.poll() is None:
+        if len(cases(d, name)) >= n:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def interrupted_sweep(d, sig):
+    """Kills a 12-case sweep once 4 cases are done; the rerun must run only the rest and give the
+    bytes of an uninterrupted run."""
+    w = sweep_file(d)
+    ref = subprocess.run([IKB, "sweep", w, "--jobs", "2", "--out", "ref"], cwd=d, capture_output=True, text=True)
+    check(ref.returncode == 0, ref.stderr)
+    p = start(["sweep", w, "--jobs", "2", "--out", "out"], d)
+    check(wait_for_cases(d, p, 4), "the sweep never wrote 4 case files")
+    p.send_signal(sig)
+    p.communicate(timeout=60)
+    check(p.returncode == -sig, f"exit {p.returncode}, expected death by signal {sig}")
+    done = len(cases(d))
+    check(4 <= done < 12, f"{done} case files after the kill")
+    check(not (d / "out" / "sweep.csv").exists(), "sweep.csv written by a killed sweep")
+    if sig != signal.SIGKILL:
+        check(sweep_temps(d) == [], f"signal {sig} left {sweep_temps(d)}")
+    r = subprocess.run([IKB, "sweep", w, "--jobs", "2", "--out", "out"], cwd=d, capture_output=True, text=True)
+    check(r.returncode == 0, r.stderr)
+    check(f"{done} of 12 cases already in" in r.stderr and f"ran {12 - done}," in r.stdout,
+          f"the rerun did not skip the {done} done: {r.stdout} {r.stderr}")
+    check(sweep_temps(d) == [], f"stale temporary files: {sweep_temps(d)}")
+    check(len(cases(d)) == 12, f"{len(cases(d))} case files")
+    check((d / "out" / "sweep.csv").read_bytes() == (d / "ref" / "sweep.csv").read_bytes(),
+          "resumed sweep.csv differs from the uninterrupted one")
+
+
+def t_sigterm_sweep_resumes(d):
+    interrupted_sweep(d, signal.SIGTERM)
+
+
+def t_kill9_sweep_resumes(d):
+    interrupted_sweep(d, signal.SIGKILL)
+
+
+def t_kill9_leftover_temp_removed(d):
+    w = sweep_file(d, duration=0.05, ks=(0.1,))
+    check(subprocess.run([IKB, "sweep", w, "--out", "out"], cwd=d, capture_output=True).returncode == 0, "sweep")
+    dead = d / "out" / "cases" / ".tmp-999999999-feed"  # what kill -9 leaves mid-write
+    dead.mkdir()
+    (dead / "0123456789abcdef.case").write_text("ikbench-case 1\nid 0123")
+    (d / "out" / "sweep.csv.tmp").write_text("half")
+    r = subprocess.run([IKB, "sweep", w, "--out", "out"], cwd=d, capture_output=True, text=True)
+    check(r.returncode == 0 and "removed 2 temporary file(s)" in r.stderr, r.stderr)
+    check(sweep_temps(d) == [], f"left {sweep_temps(d)}")
+
+
+def t_kill9_shard_worker_then_merge(d):
+    """Three shard processes; one is killed with kill -9 mid-way and rerun: the merge has every
+    case once and equals the unsharded run."""
+    w = sweep_file(d)
+    ref = subprocess.run([IKB, "sweep", w, "--jobs", "1", "--out", "ref"], cwd=d, capture_output=True, text=True)
+    check(ref.returncode == 0, ref.stderr)
+    procs = [start(["sweep", w, "--jobs", "1", "--shard", f"{i}/3", "--out", f"s{i}"], d) for i in range(3)]
+    check(wait_for_cases(d, procs[1], 1, name="s1"), "shard 1 never wrote a case")
+    procs[1].send_signal(signal.SIGKILL)
+    for p in procs:
+        p.communicate(timeout=120)
+    check(procs[1].returncode == -signal.SIGKILL, f"shard 1: exit {procs[1].returncode}")
+    r = subprocess.run([IKB, "merge", "s0", "s1", "s2", "--out", "m"], cwd=d, capture_output=True, text=True)
+    check(r.returncode == 2 and "cases missing" in r.stderr, f"merge of an incomplete shard: {r.stderr}")
+    r = subprocess.run([IKB, "sweep", w, "--shard", "1/3", "--out", "s1"], cwd=d, capture_output=True, text=True)
+    check(r.returncode == 0 and "already in" in r.stderr, r.stderr)
+    r = subprocess.run([IKB, "merge", "s0", "s1", "s2", "--out", "m"], cwd=d, capture_output=True, text=True)
+    check(r.returncode == 0, r.stderr)
+    check((d / "m" / "sweep.csv").read_bytes() == (d / "ref" / "sweep.csv").read_bytes(), "merged sweep.csv differs")
+    check(sum(len(cases(d, f"s{i}")) for i in range(3)) == 12, "a case ran in two shards")
+    for i in range(3):
+        check(sweep_temps(d, f"s{i}") == [], f"left {sweep_temps(d, f's{i}')}")
+
+
+def t_second_sweep_refused(d):
+    w = sweep_file(d)
+    p = start(["sweep", w, "--jobs", "1", "--out", "out"], d)
+    check(wait_for_cases(d, p, 1), "the first sweep never wrote a case")
+    r = subprocess.run([IKB, "sweep", w, "--out", "out"], cwd=d, capture_output=True, text=True)
+    p.send_signal(signal.SIGTERM)
+    p.communicate(timeout=60)
+    check(r.returncode == 2, f"second sweep: exit {r.returncode}: {r.stderr}")
+    check(f"another ikbench (pid {p.pid}) is writing this folder" in r.stderr, r.stderr)
+    check(len(r.stderr.splitlines()) == 1, f"not one line: {r.stderr}")
 
 
 def t_sigint_render(d):
