@@ -6,10 +6,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "ikb/core/error.hpp"
+#include "ikb/core/version.hpp"
+#include "ikb/runner/case_id.hpp"
 #include "ikb/runner/run.hpp"
+#include "ikb/runner/shard.hpp"
 #include "ikb/runner/sweep.hpp"
 #include "ikb/sim/robot_model.hpp"
 
@@ -124,6 +128,134 @@ TEST(Sweep, LoadScenarioWithAppliesOverridesThroughTheLoader) {
   EXPECT_EQ(s.trajectory_params.number("k"), 0.4);  // untouched keys keep the file's values
   EXPECT_THROW(ikb::load_scenario_with(path, {{"dt", "-1"}}), ikb::InputError);
   EXPECT_THROW(ikb::load_scenario_with(path, {{"dt.x", "1"}}), ikb::InputError);
+}
+
+std::size_t count_cases(const fs::path& dir) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir / "cases")) n += e.path().extension() == ".case";
+  return n;
+}
+
+TEST(Sweep, ThreeShardsMergedEqualTheUnshardedRun) {
+  const fs::path dir = temp_dir("shards");
+  const fs::path f = sweep_file(dir, kGrid);
+  const auto whole = ikbench("sweep " + f.string() + " --jobs 2 --out " + (dir / "whole").string());
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  std::string shards;
+  std::size_t total = 0;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path out = dir / ("s" + std::to_string(i));
+    const auto r = ikbench("sweep " + f.string() + " --jobs 1 --shard " + std::to_string(i) + "/3 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_FALSE(fs::exists(out / "sweep.csv"));  // a shard alone is no sweep.csv
+    total += count_cases(out);
+    shards += " " + out.string();
+  }
+  EXPECT_EQ(total, 8u);  // every distinct case in exactly one shard (qp-pdnn's integrator: 2 of 3 solvers ignore it)
+  const auto m = ikbench("merge" + shards + " --out " + (dir / "merged").string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(read(dir / "merged" / "sweep.csv"), read(dir / "whole" / "sweep.csv"));
+  EXPECT_EQ(count_cases(dir / "merged"), 8u);
+  // the merged folder is a whole sweep's: rerunning the sweep into it runs nothing
+  const auto again = ikbench("sweep " + f.string() + " --out " + (dir / "merged").string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("12 grid points, 8 distinct cases; ran 0, skipped 8"), std::string::npos) << again.output;
+  EXPECT_EQ(read(dir / "merged" / "sweep.csv"), read(dir / "whole" / "sweep.csv"));
+}
+
+TEST(Sweep, ResumeSkipsDoneCasesAndFreshStartsOver) {
+  const fs::path dir = temp_dir("resume");
+  const fs::path f = sweep_file(dir, "  trajectory.k: [0.2, 0.6]\n  solver: [dls]\n");
+  const std::string out = " --out " + (dir / "out").string();
+  ASSERT_EQ(ikbench("sweep " + f.string() + out).code, 0);
+  const std::string csv = read(dir / "out" / "sweep.csv");
+  const auto r = ikbench("sweep " + f.string() + out);
+  EXPECT_NE(r.output.find("2 of 2 cases already in"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ran 0, skipped 2"), std::string::npos) << r.output;
+  const auto fresh = ikbench("sweep " + f.string() + " --fresh" + out);
+  EXPECT_NE(fresh.output.find("ran 2, skipped 0"), std::string::npos) << fresh.output;
+  EXPECT_EQ(read(dir / "out" / "sweep.csv"), csv);
+  // a grown grid reuses the cases it shares with the old one
+  const fs::path g = sweep_file(dir, "  trajectory.k: [0.2, 0.6, 0.8]\n  solver: [dls]\n");
+  const auto grown = ikbench("sweep " + g.string() + out);
+  EXPECT_NE(grown.output.find("ran 1, skipped 2"), std::string::npos) << grown.output;
+}
+
+TEST(Sweep, CaseIdsDependOnTheCaseNotOnHowTheGridIsWritten) {
+  const fs::path dir = temp_dir("ids");
+  const fs::path a = sweep_file(dir, "  trajectory.k: [0.2, 0.6]\n  solver: [dls, qp-pdnn]\n");
+  const ikb::Sweep sa = ikb::load_sweep(a.string());
+  const fs::path b = dir / "b.yaml";
+  std::ofstream(b) << "# the same cases, spelled otherwise\nscenario: " IKB_SOURCE_DIR "/scenarios/figure8.yaml\n"
+                      "grid: {solver: [qp-pdnn, dls], trajectory.k: [6e-1, 0.20]}\nduration: 1.0\n";
+  const ikb::Sweep sb = ikb::load_sweep(b.string());
+  std::set<std::string> ia, ib;
+  for (const auto& c : sa.cases) ia.insert(c.id);
+  for (const auto& c : sb.cases) ib.insert(c.id);
+  EXPECT_EQ(ia.size(), 4u);
+  EXPECT_EQ(ia, ib);
+  EXPECT_EQ(sa.cases[0].id.size(), 16u);
+  // another value or another version of a solver parameter: another id
+  const ikb::Scenario& s = sa.cases[0].scenario;
+  EXPECT_NE(ikb::case_id(s, "dls"), ikb::case_id(s, "pinv"));
+  EXPECT_NE(ikb::case_canonical_text(s, "dls").find("ikbench=" + std::string(ikb::kVersion)), std::string::npos);
+  // grid points that resolve to one case share its id and run once: dls ignores qp-pdnn's gamma
+  const fs::path c = sweep_file(dir, "  solver: [dls, qp-pdnn]\n  solver_params.qp-pdnn.gamma: [10, 50]\n");
+  const ikb::Sweep sc = ikb::load_sweep(c.string());
+  EXPECT_EQ(sc.cases[0].id, sc.cases[1].id);  // dls, gamma 10 and 50
+  EXPECT_NE(sc.cases[2].id, sc.cases[3].id);  // qp-pdnn
+  const auto r = ikbench("sweep " + c.string() + " --out " + (dir / "c").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("4 grid points, 3 distinct cases; ran 3"), std::string::npos) << r.output;
+  const std::string csv = read(dir / "c" / "sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+}
+
+TEST(Sweep, ShardSplitIsDeterministicAndBalanced) {
+  const std::vector<double> costs{5, 1, 4, 2, 3, 3, 8, 1};
+  const auto s = ikb::split_cases(costs, 3);
+  EXPECT_EQ(s, ikb::split_cases(costs, 3));
+  std::vector<double> load(3, 0);
+  for (std::size_t i = 0; i < costs.size(); ++i) load[s[i]] += costs[i];
+  EXPECT_EQ(*std::max_element(load.begin(), load.end()), 9);  // total 27: the best split is 9, 9, 9
+  EXPECT_EQ(ikb::split_cases(costs, 1), std::vector<std::size_t>(costs.size(), 0));
+  EXPECT_EQ(ikb::parse_shard("2/5").index, 2u);
+  EXPECT_THROW(ikb::parse_shard("5/5"), ikb::InputError);
+  EXPECT_THROW(ikb::parse_shard("1"), ikb::InputError);
+  // a qp-pdnn case costs less than a kdl-pinv one of the same length, a longer one more
+  const ikb::Scenario sc = ikb::load_scenario(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
+  EXPECT_LT(ikb::case_cost(sc, "qp-pdnn"), ikb::case_cost(sc, "kdl-pinv"));
+}
+
+TEST(Sweep, AFailingCaseIsRecordedAndRetriedOnlyOnRequest) {
+  const fs::path dir = temp_dir("failed");
+  std::ofstream(dir / "broken.urdf") << "<robot name='x'></robot>\n";
+  const fs::path f = sweep_file(dir, "  urdf: [" IKB_MODELS_DIR "/kuka_lwr/kuka_lwr.urdf, " + (dir / "broken.urdf").string() +
+                                         "]\n  solver: [kdl-wdls]\n");
+  const std::string out = " --out " + (dir / "out").string();
+  const auto r = ikbench("sweep " + f.string() + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 case(s) failed"), std::string::npos) << r.output;
+  const std::string csv = read(dir / "out" / "sweep.csv");
+  EXPECT_NE(csv.find(",kdl-wdls,figure8,figure_eight,0.4,7.853981633974483,0.001,1,failed,,"), std::string::npos) << csv;
+  EXPECT_NE(read(dir / "out" / "failed.csv").find("is not a valid URDF"), std::string::npos);
+  const auto again = ikbench("sweep " + f.string() + out);
+  EXPECT_NE(again.output.find("1 of them failed before: --retry-failed"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("ran 0,"), std::string::npos) << again.output;
+  const auto retry = ikbench("sweep " + f.string() + " --retry-failed" + out);
+  EXPECT_NE(retry.output.find("ran 1, skipped 1"), std::string::npos) << retry.output;
+}
+
+TEST(Sweep, TraceCsvWritesOneTracePerCase) {
+  const fs::path dir = temp_dir("trace");
+  const fs::path f = dir / "t.yaml";
+  std::ofstream(f) << "scenario: " IKB_SOURCE_DIR "/scenarios/figure8.yaml\nduration: 0.1\ntrace: csv\n"
+                      "grid: {solver: [dls]}\n";
+  ASSERT_EQ(ikbench("sweep " + f.string() + " --out " + (dir / "out").string()).code, 0);
+  const ikb::Sweep sw = ikb::load_sweep(f.string());
+  const std::string trace = read(dir / "out" / "traces" / (sw.cases[0].id + ".csv"));
+  EXPECT_EQ(trace.rfind("t,q1,", 0), 0u);
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 2101);  // header + 2 s approach + 0.1 s
 }
 
 }  // namespace

@@ -8,7 +8,8 @@ cases.tsv: one case a line, tab-separated:  id  command  exit  fragment  [file=c
   files     written into the case's folder before the run; content with \\n for newlines
             (a name ending in / is an empty folder)
 Substitutions in commands and contents: {d} the case's folder, {S} the repository's scenarios/,
-{M} its models/, {base} "extends: {S}/figure8.yaml" (the paper's scenario, as a base to override).
+{M} its models/, {base} "extends: {S}/figure8.yaml" (the paper's scenario, as a base to override),
+{V} the binary's version (ikbench --version).
 
 Every case must also: finish within 30 s (else: a hang); not die of a signal; with exit 2, print
 exactly one line "ikbench: error: ..."; with a non-zero exit, leave the case folder as it was
@@ -24,12 +25,13 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+VERSION = ""
 
 
 def expand(text, d):
     base = "extends: {S}/figure8.yaml"
     return (text.replace("{base}", base).replace("{d}", str(d)).replace("{S}", str(ROOT / "scenarios"))
-            .replace("{M}", str(ROOT / "models")))
+            .replace("{M}", str(ROOT / "models")).replace("{V}", VERSION))
 
 
 def snapshot(d):
@@ -77,6 +79,9 @@ def main():
     ap.add_argument("--cases", default=str(Path(__file__).with_name("cases.tsv")))
     ap.add_argument("--only", help="run only the cases whose id contains this")
     a = ap.parse_args()
+    global VERSION
+    VERSION = subprocess.run([str(Path(a.ikbench).resolve()), "--version"], capture_output=True,
+                             text=True).stdout.split()[-1]
     cases = []
     for n, line in enumerate(Path(a.cases).read_text().splitlines(), 1):
         if not line.strip() or line.startswith("#"):

@@ -562,9 +562,9 @@ SweepReport merge_sweeps(const std::vector<fs::path>& inputs, const fs::path& ou
     std::vector<const Input*> where;
     for (const auto& x : in)
       if (x.cases.count(id)) where.push_back(&x);
-    if (where.empty() && n_missing++ < 10) missing += "\n  " + id + " (" + p->values + ")";
+    if (where.empty() && n_missing++ < 10) missing += (n_missing > 1 ? ", " : " ") + id + " (" + p->values + ")";
     if (where.size() > 1 && n_dup++ < 10) {
-      duplicated += "\n  " + id + " (" + p->values + ") in";
+      duplicated += (n_dup > 1 ? ", " : " ") + id + " (" + p->values + ") in";
       for (const auto* x : where) duplicated += " " + x->dir.string();
     }
     if (where.size() == 1) {
@@ -573,12 +573,13 @@ SweepReport merge_sweeps(const std::vector<fs::path>& inputs, const fs::path& ou
     }
   }
   if (n_missing || n_dup) {
-    std::string msg = "merge: ";
+    std::string msg = "merge: ";  // one line: id (grid values: keys) for at most 10 of each
     if (n_missing)
-      msg += std::to_string(n_missing) + " of " + std::to_string(first.size()) + " cases missing (id (" +
-             keys_csv(grid.keys) + ")):" + missing + (n_missing > 10 ? "\n  ..." : "") + "\n";
-    if (n_dup) msg += std::to_string(n_dup) + " cases in more than one input:" + duplicated + (n_dup > 10 ? "\n  ..." : "") + "\n";
-    msg += "run the missing shards (or resume them), or leave out the folder that repeats one";
+      msg += std::to_string(n_missing) + " of " + std::to_string(first.size()) + " cases missing, id (" +
+             keys_csv(grid.keys) + "):" + missing + (n_missing > 10 ? ", ..." : "") + "; ";
+    if (n_dup)
+      msg += std::to_string(n_dup) + " cases in more than one input:" + duplicated + (n_dup > 10 ? ", ..." : "") + "; ";
+    msg += "run (or resume) the missing shards, or leave out the folder that repeats one";
     throw InputError(msg);
   }
   SweepReport rep;
