@@ -150,9 +150,12 @@ Scenario load_scenario_with(const std::string& path, const ScenarioOverrides& ov
   return load_scenario_over(path, load_scenario_yaml(path), overrides);
 }
 
-Scenario load_scenario_over(const std::string& path, const YAML::Node& file_root, const ScenarioOverrides& overrides) {
-  YAML::Node root = file_root;
-  if (!root.IsMap()) throw InputError(path + ": must be a mapping of keys to values");
+namespace {
+
+// The overrides laid over `root` as YAML nodes, each checked like a file's value.
+std::vector<std::pair<std::string, YAML::Node>> override_nodes(const std::string& path,
+                                                               const ScenarioOverrides& overrides) {
+  std::vector<std::pair<std::string, YAML::Node>> out;
   for (const auto& [key, text] : overrides) {
     YAML::Node value;
     try {
@@ -166,11 +169,58 @@ Scenario load_scenario_over(const std::string& path, const YAML::Node& file_root
       if (!value.IsScalar()) throw InputError(path + ": solver: must be one solver name, got '" + text + "'");
       YAML::Node list(YAML::NodeType::Sequence);
       list.push_back(value);
-      root = with_dotted(root, path, "solvers", 0, list);
+      out.emplace_back("solvers", list);
     } else {
-      root = with_dotted(root, path, key, 0, value);
+      out.emplace_back(key, value);
     }
   }
+  return out;
+}
+
+// node[a][b]...[z] = value in place (mappings created on the way); false if a part on the way is
+// not a mapping or the key has an empty part (the caller then takes the checked path).
+bool set_dotted(YAML::Node node, const std::string& key, const YAML::Node& value) {
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty() || !node.IsMap()) return false;
+    if (dot == std::string::npos) {
+      node[part] = value;
+      return true;
+    }
+    YAML::Node child = node[part];
+    if (!child.IsDefined() || child.IsNull()) {
+      child = YAML::Node(YAML::NodeType::Map);
+      node[part] = child;
+      child.reset(node[part]);
+    }
+    node.reset(child);  // rebind (assignment would write into the node)
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario_over(const std::string& path, const YAML::Node& file_root, const ScenarioOverrides& overrides) {
+  if (!file_root.IsMap()) throw InputError(path + ": must be a mapping of keys to values");
+  const auto values = override_nodes(path, overrides);
+  if (values.empty()) return load_from(path, file_root);
+  // Fast path: the overrides set in place on a clone of the file's tree. Assigning nodes of one
+  // tree into another makes yaml-cpp merge their memory for good, so overlaying the shared tree
+  // (below) costs more with every case of a sweep; a clone costs its size. Clones carry no line
+  // marks: if the case is bad, it is read again below for messages that quote the file's lines.
+  YAML::Node clone = YAML::Clone(file_root);
+  bool ok = true;
+  for (const auto& [key, value] : values) ok = ok && set_dotted(clone, key, value);
+  if (ok) {
+    try {
+      return load_from(path, clone);
+    } catch (const InputError&) {
+    }
+  }
+  YAML::Node root = file_root;
+  for (const auto& [key, value] : values) root = with_dotted(root, path, key, 0, value);
   return load_from(path, root);
 }
 
