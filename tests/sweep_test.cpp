@@ -1,6 +1,7 @@
 // `ikbench sweep`: the same CSV whatever --jobs, rows equal to individual runs, and one-line
 // errors with no files on bad input.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "cli_runner.hpp"
 
@@ -23,11 +24,25 @@ namespace fs = std::filesystem;
 using ikb::test::ikbench;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ikb_sweep_test_" + name);
+  // the pid: other checkouts' test runs on the same machine use the same names
+  const fs::path d = fs::temp_directory_path() / ("ikb_sweep_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
+
+// Removes this process's temp_dir folders when the tests end.
+struct RemoveTempDirs : ::testing::Environment {
+  void TearDown() override {
+    const std::string suffix = "_" + std::to_string(::getpid());
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("ikb_sweep_test_", 0) == 0 && n.ends_with(suffix)) fs::remove_all(e.path(), ec);
+    }
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveTempDirs = ::testing::AddGlobalTestEnvironment(new RemoveTempDirs);
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -17,6 +17,7 @@ add_library(ikb_runner
   src/step_builder.cpp
   src/sweep.cpp
   src/sweep_dir.cpp
+  src/sweep_merge.cpp
   src/table.cpp
   src/yaml_load.cpp)
 add_library(ikb::runner ALIAS ikb_runner)

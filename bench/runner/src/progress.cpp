@@ -25,8 +25,10 @@ StepHook progress_hook(const Scenario& sc, const std::string& solver) {
     st->last = now;
     const double done = (v.t - st->t0) / st->span;
     const double elapsed = std::chrono::duration<double>(now - st->start).count();
-    std::fprintf(stderr, "run %s: t = %.1f of %.1f s (%.0f %%), %.0f s elapsed, ETA %.0f s\n", st->solver.c_str(),
-                 v.t, st->t0 + st->span, 100 * done, elapsed, done > 0 ? elapsed * (1 - done) / done : 0.0);
+    const double rate = elapsed > 0 ? (v.t - st->t0) / elapsed : 0.0;  // simulated s per wall s
+    std::fprintf(stderr, "run %s: t = %.1f of %.1f s (%.0f %%), %.1f simulated s/s, %.0f s elapsed, ETA %.0f s\n",
+                 st->solver.c_str(), v.t, st->t0 + st->span, 100 * done, rate, elapsed,
+                 done > 0 ? elapsed * (1 - done) / done : 0.0);
   };
 }
 

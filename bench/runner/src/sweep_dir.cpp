@@ -25,12 +25,12 @@ bool is_sweep_file(const std::string& name) {
 
 bool is_temp(const std::string& name) { return name.rfind(".tmp-", 0) == 0 || name.size() > 4 && name.ends_with(".tmp"); }
 
-std::string read_text(const fs::path& p) {
+}  // namespace
+
+std::string read_file_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
-
-}  // namespace
 
 SweepDir::SweepDir(const fs::path& dir, bool fresh) {
   const fs::path t = output_target(dir);
@@ -89,7 +89,7 @@ std::map<std::string, CaseRecord> read_case_files(const fs::path& dir) {
     if (p.extension() != ".case") continue;
     CaseRecord r;
     std::string why;
-    if (!parse_case_file(read_text(p), r, why) || r.id != p.stem().string()) {
+    if (!parse_case_file(read_file_text(p), r, why) || r.id != p.stem().string()) {
       std::fprintf(stderr, "ikbench: note: %s: %s; the case counts as not done\n", p.c_str(),
                    why.empty() ? "its id differs from its name" : why.c_str());
       continue;

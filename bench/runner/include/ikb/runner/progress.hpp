@@ -1,5 +1,6 @@
 #pragma once
 // Progress of one long run on stderr: a line soon after the start, then every 5 s of wall time,
+// with the rate (simulated seconds per wall-clock second),
 // with the simulated time reached and an ETA. Short runs (fewer than kProgressSteps control steps) print nothing.
 #include <string>
 

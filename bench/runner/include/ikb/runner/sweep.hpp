@@ -95,6 +95,10 @@ struct SweepTables {
 };
 // Assembles the tables from case records, in grid order. Every grid point's case must be there.
 SweepTables sweep_tables(const SweepGrid& grid, const std::map<std::string, CaseRecord>& records);
+// The keys as a CSV header fragment; DIR/sweep.csv, sweep_timing.csv and failed.csv (or none).
+std::string keys_csv(const std::vector<std::string>& keys);
+class SweepDir;
+void write_tables(const SweepDir& dir, const SweepTables& tables);
 
 struct SweepRunOptions {
   unsigned jobs = 0;

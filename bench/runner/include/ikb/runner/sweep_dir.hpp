@@ -46,6 +46,8 @@ class SweepDir {
   std::unique_ptr<ScratchDir> scratch_;
 };
 
+// A file's bytes ("" if it cannot be read).
+std::string read_file_text(const std::filesystem::path& file);
 // DIR/cases/*.case of a folder, read without locking it (merge's inputs).
 std::map<std::string, CaseRecord> read_case_files(const std::filesystem::path& dir);
 
