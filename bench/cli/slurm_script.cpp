@@ -58,6 +58,8 @@ int slurm_command(const SweepCliOptions& o, const std::string& name, std::size_t
   fs::create_directories(dir / "slurm" / "logs", ec);
   if (ec) throw InputError((dir / "slurm").string() + ": cannot create: " + ec.message());
   const std::string jobs = o.jobs ? std::to_string(o.jobs) : "1";
+  std::string plugin_args;  // the array tasks load the same plug-ins
+  for (const auto& p : o.plugins) plugin_args += " --plugin " + quoted(fs::absolute(p).lexically_normal().string());
   std::string head = "#!/bin/bash\n";
   if (!o.partition.empty()) head += "#SBATCH --partition=" + o.partition + "\n";
   if (!o.time.empty()) head += "#SBATCH --time=" + o.time + "\n";
@@ -66,7 +68,7 @@ int slurm_command(const SweepCliOptions& o, const std::string& name, std::size_t
                       "\n#SBATCH --cpus-per-task=" + jobs + "\n#SBATCH --output=" + (dir / "slurm/logs/shard-%a.out").string() +
                       "\n# Written by ikbench sweep --slurm: task I runs shard I of " + std::to_string(n) +
                       "; rerunning a task resumes its shard.\nset -euo pipefail\nexec " + quoted(self.string()) +
-                      " sweep " + quoted(file.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(n) +
+                      plugin_args + " sweep " + quoted(file.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(n) +
                       "\" --jobs \"${SLURM_CPUS_PER_TASK:-" + jobs + "}\" --out " + quoted((dir / "shards").string()) +
                       "/\"${SLURM_ARRAY_TASK_ID}\"\n";
   std::string merge = head + "#SBATCH --job-name=ikb-" + name + "-merge\n#SBATCH --output=" +

@@ -97,7 +97,8 @@ SweepCommands add_sweep_commands(CLI::App& app) {
   return c;
 }
 
-int run_sweep_commands(const SweepCommands& c) {
+int run_sweep_commands(const SweepCommands& c, const std::vector<std::string>& plugins) {
+  c.sweep_options->plugins = plugins;
   if (*c.sweep) return sweep_command(*c.sweep_options);
   if (*c.merge) return merge_command(*c.merge_options);
   return -1;

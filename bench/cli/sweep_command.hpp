@@ -16,6 +16,7 @@ struct SweepCliOptions {
   bool slurm = false, submit = false;
   unsigned array_size = 0;  // 0: min(10, cases)
   std::string partition, time;
+  std::vector<std::string> plugins;  // --plugin PATH of the command, passed on to the Slurm tasks
 };
 
 struct MergeCliOptions {
@@ -33,7 +34,7 @@ struct SweepCommands {
 SweepCommands add_sweep_commands(CLI::App& app);
 // The exit status of the command given, or -1 if it was neither sweep nor merge. Throws
 // InputError for bad input.
-int run_sweep_commands(const SweepCommands& commands);
+int run_sweep_commands(const SweepCommands& commands, const std::vector<std::string>& plugins);
 
 // Writes DIR/slurm/array.sbatch (one array task per shard) and DIR/slurm/merge.sbatch (the merge,
 // to be submitted with --dependency=afterok:<array job>); with `submit`, submits both with sbatch
