@@ -154,11 +154,12 @@ TEST(CircleTrajectory, InPlaneBasisAsDocumented) {
   for (const auto& [normal, u, v] : {std::tuple{Vector3d(0, 0, 1), Vector3d(1, 0, 0), Vector3d(0, 1, 0)},
                                      std::tuple{Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1)},
                                      std::tuple{Vector3d(0, 3, 0), Vector3d(1, 0, 0), Vector3d(0, 0, -1)}}) {
+    const Vector3d n = normal;  // clang 14 cannot capture a structured binding
     const auto traj = make("circle", [&](ParamSet& p) {
       p.set_values("centre", {0, 0, 0});
       p.set_values("radius", {2});
       p.set_values("rate", {0.5});
-      p.set_values("normal", {normal.x(), normal.y(), normal.z()});
+      p.set_values("normal", {n.x(), n.y(), n.z()});
     });
     EXPECT_LE((traj->position(0) - 2 * u).norm(), 1e-15) << normal.transpose();
     EXPECT_LE((traj->velocity(0) - v).norm(), 1e-15) << normal.transpose();

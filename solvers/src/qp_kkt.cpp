@@ -83,7 +83,7 @@ bool rank_one(double (&L)[6][6], int m_, double* v, double sigma) {
 }  // namespace
 
 template <int N, int M>
-Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
+typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
   n_ = static_cast<int>(p.lower.size());  // = N when N > 0
   m_ = p.task_dim();
   have_factor_ = false;
