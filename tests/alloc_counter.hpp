@@ -1,6 +1,7 @@
 #pragma once
-// Counts heap allocations on this thread between start() and stop(), through a replaced global
-// operator new (alloc_counter.cpp). For "no heap allocation in the control loop" tests.
+// Counts heap allocations on this thread between start() and stop(), through the interposed malloc
+// family (or, under AddressSanitizer, its allocation hook; alloc_counter.cpp).
+// For "no heap allocation in the control loop" tests.
 #include <cstddef>
 
 namespace ikb::test {
