@@ -9,6 +9,7 @@ add_executable(ikb_tests
   alloc_counter.cpp
   bounds_test.cpp
   contract_test.cpp
+  divergence_test.cpp
   pdnn_test.cpp
   qp_exact_test.cpp
   dls_test.cpp

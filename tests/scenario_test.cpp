@@ -120,6 +120,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"text_dt", replace(V, "dt: 0.001", "dt: fast"), {"dt", "fast"}},
         BadCase{"short_posture", replace(V, "0.0, -0.9773, 0.0]", "0.0]"), {"initial_posture", "7 numbers"}},
         BadCase{"nan_posture", replace(V, "1.5708,", ".nan,"), {"initial_posture[0]", "finite"}},
+        // the start beyond a joint limit: the file's line, the element, the value and the range
+        BadCase{"posture_outside_limits", replace(V, "1.6062", "8.0"),
+                {".yaml:4: initial_posture[3]: 8 rad (458.4 deg) is outside joint 4's limits: allowed [-2.094, 2.094] rad",
+                 "kuka_lwr/scene.xml"}},
         BadCase{"negative_H", V + "H: [1, 1, 1, 1, 0.1, 0.1, -0.1]\n", {"H[6]", "> 0"}},
         BadCase{"zero_iterations", replace(V, "gamma: 50", "iterations: 0"), {"solver_params.qp-pdnn.iterations", "[1, 100000]"}},
         BadCase{"bad_integrator", replace(V, "gamma: 50", "integrator: leapfrog"), {"integrator", "euler, rk4"}},

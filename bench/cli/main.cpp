@@ -47,13 +47,13 @@ int run_command(const RunOptions& o) {
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(o.out);
 
-  ikb::check_start(sc, model);
   ikb::PublishedDir pub(out, "run");  // every solver's folder replaced together, or none
   std::vector<ikb::Summary> rows;
   for (const auto& name : sc.solvers) {
     const ikb::RunResult r = ikb::run(sc, model, name, ikb::progress_hook(sc, name));
     ikb::write_run(pub.path(), r);  // one trace in memory at a time
-    if (!r.failure.empty()) std::fprintf(stderr, "ikbench: %s: diverged: %s\n", name.c_str(), r.failure.c_str());
+    if (!r.summary.diverged_reason.empty())
+      std::fprintf(stderr, "ikbench: %s: diverged: %s\n", name.c_str(), r.summary.diverged_reason.c_str());
     rows.push_back(r.summary);
   }
   pub.commit();
@@ -82,7 +82,6 @@ int render_command(const RenderCliOptions& o) {
   sc.validate();
   const ikb::RobotModel& model = *ikb::shared_model(sc.model);  // compiled once, by the loader
   model.site_id(sc.site);
-  ikb::check_start(sc, model);
   const auto start = std::chrono::steady_clock::now();
   const ikb::RunResult run = ikb::run_kinematic(sc, model, o.solver);
   const auto r = ikb::render::render_run(sc, model, run, o.solver, o.out, o.render);

@@ -97,7 +97,9 @@ RenderResult render_run(const Scenario& sc, const RobotModel& model, const RunRe
   const double period = sc.trajectory->period();
   const auto& trace = run.trace;
   const auto first = std::find_if(trace.begin(), trace.end(), [&](const TraceRow& r) { return r.t > -0.5 * sc.dt; });
-  if (first == trace.end()) throw InputError("render: the run has no rows at t >= 0 (status " + run.summary.status + ")");
+  if (first == trace.end())
+    throw InputError("render: the run has no rows at t >= 0 (status " + run.summary.status +
+                     (run.summary.diverged_reason.empty() ? "" : ": " + run.summary.diverged_reason) + ")");
   const std::size_t i0 = static_cast<std::size_t>(first - trace.begin());
   const double t_last = trace.back().t;
   const double span = std::min(period, t_last);

@@ -173,6 +173,31 @@ class ServoStat final : public MetricAccumulator {
   bool any_ = false;
 };
 
+// A field of the step that ended the run as diverged (NaN if it did not, or if not defined).
+class DivergenceField final : public MetricAccumulator {
+ public:
+  enum What { at_s, joint_index, crossed_value, crossed_limit };
+  explicit DivergenceField(What w) : w_(w) {}
+  void add(const StepSample& s) override {
+    if (s.divergence) d_ = *s.divergence, any_ = true;
+  }
+  double value() const override {
+    if (!any_) return kNaN;
+    switch (w_) {
+      case at_s: return d_.t;
+      case joint_index: return d_.joint >= 0 ? d_.joint + 1.0 : kNaN;
+      case crossed_value: return d_.value;
+      case crossed_limit: return d_.limit;
+    }
+    return kNaN;
+  }
+
+ private:
+  What w_;
+  Divergence d_;
+  bool any_ = false;
+};
+
 template <class A, class... Args>
 std::function<std::unique_ptr<MetricAccumulator>(const MetricContext&)> with(Args... args) {
   return [=](const MetricContext&) { return std::make_unique<A>(args...); };
@@ -241,6 +266,21 @@ std::vector<MetricEntry> make_table() {
          };
          return std::make_unique<Last>(c.dt);
        }},
+      {"diverged_at_s", "s",
+       "t where the run ended as diverged: the step whose solve failed, or the time of the simulated state that "
+       "left the limits (null if it did not diverge; diverged_reason says why)",
+       K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::at_s)},
+      {"diverged_joint", "", "the joint (1..n) whose value ended the run as diverged (null if none, or no one joint)",
+       K::count, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::joint_index)},
+      {"diverged_value", "rad, rad/s or rad/s^2",
+       "the value that ended the run as diverged: θᵢ (rad) of a simulated joint beyond its limit, the solver's "
+       "output θ̇ᵢ (rad/s; θ̈ᵢ in rad/s^2 at the acceleration level) or the integrated θ̇ᵢ (rad/s); null if "
+       "not finite or not one joint's",
+       K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::crossed_value)},
+      {"diverged_limit", "rad, rad/s or rad/s^2",
+       "the bound diverged_value crossed: the joint's position limit (rad; diverged beyond it by more than 0.05 "
+       "rad), or ±1e6 for a solver output or an integrated θ̇; for a wrong-sized output, n",
+       K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::crossed_limit)},
   };
   for (int i = 0; i < kStatusCount; ++i) t.push_back(time_in(static_cast<Status>(i)));
   const std::pair<const char*, const char*> servo[] = {
@@ -292,7 +332,7 @@ std::vector<double> MetricSet::values() const {
 
 std::string metrics_schema_json() {
   std::string out = "{\n  \"descriptors\": [\"solver\", \"scenario\", \"trajectory\", \"k\", \"period_s\", \"dt\", "
-                    "\"duration\", \"status\"],\n  \"statuses\": [";
+                    "\"duration\", \"status\", \"diverged_reason\"],\n  \"statuses\": [";
   for (int i = 0; i < kStatusCount; ++i) {
     if (i) out += ", ";
     append_json_string(out, std::string(to_string(static_cast<Status>(i))));

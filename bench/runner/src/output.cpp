@@ -28,10 +28,21 @@ void append_json(std::string& out, const char* key, double v, bool last = false)
   out += last ? "\n" : ",\n";
 }
 
-void append_json(std::string& out, const char* key, const std::string& v) {
+// A string value, escaped; "" is written as null when `empty_is_null`.
+void append_json(std::string& out, const char* key, const std::string& v, bool empty_is_null = false) {
   out += "  \"";
   out += key;
-  out += "\": \"" + v + "\",\n";
+  out += "\": ";
+  if (empty_is_null && v.empty()) {
+    out += "null,\n";
+    return;
+  }
+  out += '"';
+  for (const char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  out += "\",\n";
 }
 
 [[noreturn]] void io_error(const fs::path& file, const std::string& what) {
@@ -96,6 +107,7 @@ std::string summary_json(const Summary& s) {
   append_json(out, "dt", s.dt);
   append_json(out, "duration", s.duration);
   append_json(out, "status", s.status);
+  append_json(out, "diverged_reason", s.diverged_reason, true);
   out += "  \"status_counts\": {";
   for (int i = 0; i < kStatusCount; ++i) {
     out += i ? ", \"" : "\"";

@@ -40,6 +40,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     // θ̇ of this row: the solver's output, or at the acceleration level θ̇ + Δt θ̈ (semi-implicit
     // Euler, so that θ of the next row is θ + Δt θ̇ as at the velocity level)
     qdot = accel ? JointVec(qdot + sc.dt * out) : out;
+    if (accel && !rec.velocity_bounded(qdot, t)) break;
     rec.record(t, theta, qdot, k.r, k.rd, sc.h_mode == HMode::mass ? M : H_fixed, M, k.rot_error);
 
     theta += sc.dt * qdot;  // eq. 32
@@ -50,7 +51,6 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
 
 RunResult run(const Scenario& sc, const RobotModel& model, const std::string& solver,
               const StepHook& hook) {
-  check_start(sc, model);
   return sc.mode == Mode::dynamic ? run_dynamic(sc, model, solver, hook)
                                   : run_kinematic(sc, model, solver, hook);
 }

@@ -46,26 +46,55 @@ void check_run_size(const Scenario& sc) {
                      " MB; raise max_trace_mb, shorten duration or raise dt");
 }
 
-void check_start(const Scenario& sc, const RobotModel& model) {
-  const JointLimits& lim = model.limits();
-  for (int j = 0; j < sc.initial_posture.size(); ++j) {
-    const double q = sc.initial_posture(j);
-    if (q < lim.lower(j) - 1e-12 || q > lim.upper(j) + 1e-12)
-      throw InputError(sc.file + ": initial_posture[" + std::to_string(j) + "]: " + num(q) + " rad (" +
-                       num(q * 180 / M_PI) + " deg) is outside joint " + std::to_string(j + 1) + "'s limits [" +
-                       num(lim.lower(j)) + ", " + num(lim.upper(j)) + "] rad in " + model.path() +
-                       "; the start must be within the limits");
+int outside_limits(const JointVec& posture, const JointLimits& lim, std::string& why) {
+  for (int j = 0; j < posture.size(); ++j) {
+    const double q = posture(j);
+    if (q >= lim.lower(j) - kStartTolerance && q <= lim.upper(j) + kStartTolerance) continue;
+    why = num(q) + " rad (" + num(q * 180 / M_PI) + " deg) is outside joint " + std::to_string(j + 1) +
+          "'s limits: allowed [" + num(lim.lower(j)) + ", " + num(lim.upper(j)) + "] rad (" +
+          num(lim.lower(j) * 180 / M_PI) + " to " + num(lim.upper(j) * 180 / M_PI) +
+          " deg); the start must be within the limits";
+    return j;
   }
+  return -1;
 }
 
-std::string joint_excursion(const JointVec& theta, const JointLimits& lim, double t) {
+bool joint_excursion(const JointVec& theta, const JointLimits& lim, double t, Divergence& d) {
   for (int j = 0; j < theta.size(); ++j) {
     const double q = theta(j);
-    if (!std::isfinite(q) || q < lim.lower(j) - kDivergedJointExcess || q > lim.upper(j) + kDivergedJointExcess)
-      return "joint " + std::to_string(j + 1) + " at " + num(q) + " rad at t = " + num(t) + " s, beyond its limits [" +
-             num(lim.lower(j)) + ", " + num(lim.upper(j)) + "] rad by more than " + num(kDivergedJointExcess) + " rad";
+    const bool below = q < lim.lower(j) - kDivergedJointExcess, above = q > lim.upper(j) + kDivergedJointExcess;
+    if (std::isfinite(q) && !below && !above) continue;
+    d.cause = Divergence::Cause::joint_position;
+    d.t = t;
+    d.joint = j;
+    d.value = q;
+    d.limit = below ? lim.lower(j) : above ? lim.upper(j) : NAN;
+    d.margin = kDivergedJointExcess;
+    return true;
   }
-  return {};
+  return false;
+}
+
+std::string describe(const Divergence& d) {
+  using C = Divergence::Cause;
+  const std::string at = " at t = " + num(d.t) + " s";
+  const std::string joint = "joint " + std::to_string(d.joint + 1);
+  switch (d.cause) {
+    case C::solver_status: return "the solver returned status diverged" + at;
+    case C::output_size:
+      return "the solver returned " + num(d.value) + " values for " + num(d.limit) + " joints" + at;
+    case C::output_value:
+      return "the solver's output for " + joint + " is " + num(d.value) + at +
+             (std::isfinite(d.value) ? ", beyond ±" + num(d.limit) : std::string(", not finite"));
+    case C::joint_velocity:
+      return "the integrated velocity of " + joint + " is " + num(d.value) + " rad/s" + at +
+             (std::isfinite(d.value) ? ", beyond ±" + num(d.limit) + " rad/s" : std::string(", not finite"));
+    case C::joint_position:
+      if (!std::isfinite(d.value)) return joint + " at " + num(d.value) + " rad" + at + ": the simulated state is not finite";
+      return joint + " at " + num(d.value) + " rad" + at + ", beyond its " + (d.value < d.limit ? "lower" : "upper") +
+             " limit " + num(d.limit) + " rad by more than " + num(d.margin) + " rad";
+  }
+  return "diverged" + at;
 }
 
 }  // namespace ikb

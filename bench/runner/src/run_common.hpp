@@ -2,11 +2,13 @@
 // What run_kinematic (run.cpp) and run_dynamic (run_dynamic.cpp) share: the timed solve with
 // its divergence test, the trace rows and the streaming metrics. Private to the runner.
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "ikb/runner/metrics.hpp"
 #include "ikb/runner/run.hpp"
+#include "ikb/runner/run_checks.hpp"
 #include "ikb/solvers/solver.hpp"
 
 namespace ikb::detail {
@@ -24,24 +26,41 @@ class RunRecorder {
   }
 
   // One solve, timed (steady_clock around the call only). Returns false, and records the step
-  // as diverged (without a row), if the output is not n finite numbers within kDivergedOutput: the run
-  // stops there and nothing non-finite reaches the trace.
+  // as diverged (without a row, with its Divergence), if the solver said so or the output is not
+  // n finite numbers within ±kDivergedOutput: the run stops there and nothing non-finite reaches
+  // the trace.
   bool solve(Solver& solver, const Problem& p, JointVec& out, double t) {
     const auto start = std::chrono::steady_clock::now();
     const StepResult step = solver.solve(p, out);
     const auto stop = std::chrono::steady_clock::now();
-    status_ = (step.status == Status::diverged || out.size() != p.dof() || !out.allFinite() ||
-               out.cwiseAbs().maxCoeff() > kDivergedOutput)
-                  ? Status::diverged
-                  : step.status;
     ns_ = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count());
+    status_ = step.status;
+    Divergence d;
+    d.t = t;
+    if (step.status == Status::diverged) {
+      d.cause = Divergence::Cause::solver_status;
+    } else if (out.size() != p.dof()) {
+      d.cause = Divergence::Cause::output_size;
+      d.value = static_cast<double>(out.size());
+      d.limit = p.dof();
+    } else if (!unbounded(out, Divergence::Cause::output_value, d)) {
+      count(status_);
+      return true;
+    }
+    status_ = Status::diverged;
     count(status_);
-    if (status_ != Status::diverged) return true;
-    StepSample s;
-    s.t = t;
-    s.recorded = false;
-    s.status = Status::diverged;
-    metrics_.add(s);
+    diverged(d);
+    return false;
+  }
+
+  // Acceleration level: the integrated θ̇ of the step at t is finite and within ±kDivergedOutput;
+  // else the step is recorded as diverged (without a row) and false returned.
+  bool velocity_bounded(const JointVec& qdot, double t) {
+    Divergence d;
+    d.t = t;
+    if (!unbounded(qdot, Divergence::Cause::joint_velocity, d)) return true;
+    count(Status::diverged);
+    diverged(d);
     return false;
   }
 
@@ -75,20 +94,15 @@ class RunRecorder {
     metrics_.add(s);
   }
 
-  // The physics blew up after the step at t (dynamic mode): the run ends as diverged, `why`.
-  void physics_diverged(double t, const std::string& why) {
-    failure_ = why;
+  // The simulated state after the step at t left the joint limits (dynamic mode, `d` from
+  // joint_excursion): the run ends as diverged.
+  void physics_diverged(const Divergence& d) {
     count(Status::diverged);
-    StepSample s;
-    s.t = t;
-    s.recorded = false;
-    s.status = Status::diverged;
-    metrics_.add(s);
+    diverged(d);
   }
 
   RunResult finish() {
     RunResult r;
-    r.failure = failure_;
     trace_.resize(rows_);
     r.trace = std::move(trace_);
     Summary& s = r.summary;
@@ -101,11 +115,36 @@ class RunRecorder {
     s.duration = sc_.duration;
     s.status = std::string(to_string(worst_));
     s.status_counts = counts_;
+    if (diverged_) s.diverged_reason = describe(divergence_);
     s.values = metrics_.values();
     return r;
   }
 
  private:
+  // Whether some |vᵢ| is above kDivergedOutput or not finite; if so, `d` names the first such joint.
+  static bool unbounded(const JointVec& v, Divergence::Cause cause, Divergence& d) {
+    for (int j = 0; j < v.size(); ++j) {
+      if (std::isfinite(v(j)) && std::abs(v(j)) <= kDivergedOutput) continue;
+      d.cause = cause;
+      d.joint = j;
+      d.value = v(j);
+      d.limit = kDivergedOutput;
+      return true;
+    }
+    return false;
+  }
+
+  void diverged(const Divergence& d) {
+    divergence_ = d;
+    diverged_ = true;
+    StepSample s;
+    s.t = d.t;
+    s.recorded = false;
+    s.status = Status::diverged;
+    s.divergence = &divergence_;
+    metrics_.add(s);
+  }
+
   void count(Status s) {
     ++counts_[static_cast<int>(s)];
     worst_ = std::max(worst_, s);
@@ -118,7 +157,8 @@ class RunRecorder {
   std::size_t rows_ = 0;
   Status status_ = Status::ok, worst_ = Status::ok;
   double ns_ = 0;
-  std::string failure_;
+  Divergence divergence_;
+  bool diverged_ = false;
   std::array<long long, kStatusCount> counts_{};
 };
 

@@ -62,6 +62,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
   const Eigen::Matrix3d R_desired = kin.site_rotation(site);  // pose task: hold the start orientation
 
   ServoSample servo;
+  Divergence divergence;
   JointVec sent_q = sc.initial_posture;                // the command the servos got at the previous step
   Eigen::Vector3d sent_x = kin.site_position(site);   // and its FK
   for (long long i = 0; i < n.total; ++i) {
@@ -115,8 +116,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
     // the row of this step; the servo errors measured at its start refer to the previous command
     rec.record(t, theta, out, x, k.rd, H_ke, M, err_rot, &servo);
     // the simulation blew up or a joint left its limits: end as diverged, with the reason
-    if (const std::string why = joint_excursion(physics.qpos(), model.limits(), t + sc.dt); !why.empty()) {
-      rec.physics_diverged(t, why);
+    if (joint_excursion(physics.qpos(), model.limits(), t + sc.dt, divergence)) {
+      rec.physics_diverged(divergence);
       break;
     }
   }

@@ -18,6 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Whether `path` names a regular file; "" if so, else why not (a path the system refuses, e.g. a
+// name too long, is an answer here, not an exception).
+std::string not_a_file(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return {};
+  return "file '" + path + "' not found (paths are relative to the scenario file)" +
+         (ec ? ": " + ec.message() : std::string());
+}
+
 bool positive(double v) { return v > 0; }
 bool non_negative(double v) { return v >= 0; }
 bool any(double) { return true; }
@@ -189,8 +198,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   f.string("model", model);
   if (model.empty()) f.fail(root, "model", "required: path of the MJCF scene, relative to this file");
   s.model = (fs::path(path).parent_path() / model).lexically_normal().string();
-  if (!fs::is_regular_file(s.model))
-    f.fail(f.child("model"), "model", "file '" + s.model + "' not found (paths are relative to the scenario file)");
+  if (const std::string why = not_a_file(s.model); !why.empty()) f.fail(f.child("model"), "model", why);
   // n and the limits come from the model: every joint-sized key below is checked against them
   const auto robot = [&] {
     try {
@@ -214,6 +222,13 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   f.integer("seed", seed, 0, (1LL << 62));
   s.seed = static_cast<std::uint64_t>(seed);
   f.vector("initial_posture", s.initial_posture, any, "finite angles in rad, one per joint of the model");
+  std::string why;
+  if (const int j = outside_limits(s.initial_posture, robot->limits(), why); j >= 0) {
+    const std::string field = "initial_posture[" + std::to_string(j) + "]";
+    if (!f.has("initial_posture")) f.fail(YAML::Node(), field, "not given, so 0; " + why + " in " + s.model);
+    const YAML::Node posture = f.child("initial_posture");
+    f.fail(posture[static_cast<std::size_t>(j)], field, why + " in " + s.model);
+  }
   if (f.has("approach")) {
     YamlFields a(f.child("approach"), path, "approach.");
     a.number("duration", s.approach_duration, non_negative, "a finite number >= 0 (s)");
@@ -281,8 +296,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
 
   if (!urdf.empty()) {
     s.urdf = (fs::path(path).parent_path() / urdf).lexically_normal().string();
-    if (!fs::is_regular_file(s.urdf))
-      f.fail(f.child("urdf"), "urdf", "file '" + s.urdf + "' not found (paths are relative to the scenario file)");
+    if (const std::string why = not_a_file(s.urdf); !why.empty()) f.fail(f.child("urdf"), "urdf", why);
   }
   s.validate();
   return s;

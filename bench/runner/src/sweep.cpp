@@ -7,6 +7,7 @@
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -150,17 +151,22 @@ Sweep load_sweep(const std::string& path) {
     values.push_back(std::move(vs));
     key_nodes.push_back(kv.first);
   }
-  YAML::Node scenario_root;  // the scenario file, read once for every case
-  try {
-    scenario_root = load_scenario_yaml(sw.scenario_file);
-  } catch (const InputError& e) {
-    throw InputError(path + ": scenario: " + e.what());
-  }
+  // The scenario file, read anew for every case: its nodes cannot be shared between the cases,
+  // because yaml-cpp merges the node sets of trees that share a node, and the set of a shared
+  // root would grow with every case (quadratic in the number of cases).
+  auto scenario_root = [&] {
+    try {
+      return load_scenario_yaml(sw.scenario_file);
+    } catch (const InputError& e) {
+      throw InputError(path + ": scenario: " + e.what());
+    }
+  };
+  scenario_root();  // its own errors first
   if (std::find(sw.keys.begin(), sw.keys.end(), "solver") == sw.keys.end()) {
     // the scenario's own solvers, as the last dimension
     Scenario s;
     try {
-      s = load_scenario_over(sw.scenario_file, scenario_root, base);
+      s = load_scenario_over(sw.scenario_file, scenario_root(), base);
     } catch (const InputError& e) {
       throw InputError(path + ": scenario: " + e.what());
     }
@@ -187,7 +193,7 @@ Sweep load_sweep(const std::string& path) {
       ov.emplace_back(sw.keys[d], values[d][idx[d]]);
     }
     try {
-      sc.scenario = load_scenario_over(sw.scenario_file, scenario_root, ov);
+      sc.scenario = load_scenario_over(sw.scenario_file, scenario_root(), ov);
     } catch (const InputError& e) {
       // name the grid key the message is about (the first one it mentions), else the case
       std::string culprit;
@@ -195,7 +201,7 @@ Sweep load_sweep(const std::string& path) {
         const std::string& k = sw.keys[d];
         const std::string what = e.what();
         const std::string field = k == "solver" ? "solvers" : k;
-        if (what.find(": " + field + ":") != std::string::npos)
+        if (what.find(": " + field + ":") != std::string::npos || what.find(": " + field + "[") != std::string::npos)
           culprit = where(path, key_nodes[d]) + ": grid: " + k + " = " + sc.values[d];
       }
       if (culprit.empty()) {
@@ -261,7 +267,7 @@ std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress)
 namespace {
 
 // The descriptors of a summary, as in summary.json (solver, scenario, trajectory, k, period_s,
-// dt, duration, status).
+// dt, duration, status, diverged_reason).
 void append_descriptors(std::string& out, const Summary& s) {
   append_field(out, s.solver), out += ',';
   append_field(out, s.scenario), out += ',';
@@ -270,7 +276,8 @@ void append_descriptors(std::string& out, const Summary& s) {
   append(out, s.period_s), out += ',';
   append(out, s.dt), out += ',';
   append(out, s.duration), out += ',';
-  append_field(out, s.status);
+  append_field(out, s.status), out += ',';
+  append_field(out, s.diverged_reason);
 }
 
 // The metrics of the table whose machine_dependent flag is `timing`, as CSV (",v1,v2...").
@@ -279,7 +286,7 @@ void append_metrics(std::string& out, const Summary& s, bool timing) {
   for (std::size_t i = 0; i < table.size(); ++i) {
     if (table[i].machine_dependent != timing) continue;
     out += ',';
-    if (table[i].kind == MetricKind::count) out += std::to_string(static_cast<long long>(s.values.at(i)));
+    if (table[i].kind == MetricKind::count && std::isfinite(s.values.at(i))) out += std::to_string(static_cast<long long>(s.values.at(i)));
     else append(out, s.values.at(i));
   }
 }
@@ -296,7 +303,7 @@ std::string metric_header(bool timing) {
 std::string sweep_csv(const Sweep& sweep, const std::vector<Summary>& rows) {
   std::string out;
   for (const auto& k : sweep.keys) append_field(out, k), out += ',';
-  out += "solver,scenario,trajectory,k,period_s,dt,duration,status" + metric_header(false) + "\n";
+  out += "solver,scenario,trajectory,k,period_s,dt,duration,status,diverged_reason" + metric_header(false) + "\n";
   for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i) {
     for (const auto& v : sweep.cases[i].values) append_value(out, v), out += ',';
     append_descriptors(out, rows[i]);

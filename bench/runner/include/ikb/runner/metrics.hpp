@@ -9,6 +9,7 @@
 // Metrics are streaming: the control loop hands every step to a MetricSet (accumulators made at
 // set-up, storage reserved for the run's steps), so no trace needs to be kept for them.
 #include <functional>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -28,6 +29,24 @@ struct ServoSample {
   double force_ratio = 0;   // max over this step's substeps and actuators of |force| / limit
 };
 
+// Why a run ended as diverged, carried by the sample of the step where it did (the diverged_*
+// metrics and Summary::diverged_reason). `joint` is 0-based, -1 when no single joint is to blame.
+struct Divergence {
+  enum class Cause {
+    solver_status,    // the solver itself returned Status::diverged
+    output_size,      // the solver returned `value` numbers instead of `limit` (n)
+    output_value,     // the solver's output for `joint` is `value`: non-finite or beyond ±`limit`
+    joint_velocity,   // acceleration level: the integrated θ̇ of `joint` is non-finite or beyond ±`limit`
+    joint_position,   // dynamic mode: θ of `joint` is `value`, non-finite or beyond its position limit `limit`
+  };
+  Cause cause = Cause::solver_status;
+  double t = 0;       // s: the step whose solve failed, or the time of the state that is tested
+  int joint = -1;
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double limit = std::numeric_limits<double>::quiet_NaN();
+  double margin = 0;  // joint_position: how far beyond `limit` counts as diverged, rad
+};
+
 // One control step as the metrics see it.
 struct StepSample {
   double t = 0;             // s; < 0 during the approach
@@ -41,6 +60,7 @@ struct StepSample {
   double ke_true = 0;       // ½θ̇ᵀM(θ)θ̇
   double err_rot = 0;       // orientation error angle, rad
   const ServoSample* servo = nullptr;  // dynamic mode only
+  const Divergence* divergence = nullptr;  // the step that ended the run as diverged only
 };
 
 struct MetricContext {

@@ -43,6 +43,7 @@ struct Summary {
   double period_s = 0;                 // the trajectory's period()
   double dt = 0, duration = 0;
   std::string status = "ok";           // the worst step status, or "diverged"
+  std::string diverged_reason;         // when and why the run ended as diverged ("" if it did not)
   std::array<long long, kStatusCount> status_counts{};  // solves per Status
   std::vector<double> values;          // one per metric_table() entry
 
@@ -53,7 +54,6 @@ struct Summary {
 struct RunResult {
   std::vector<TraceRow> trace;
   Summary summary;
-  std::string failure;   // why the run ended early as diverged, if the loop knows (else empty)
 };
 
 // What a step hook sees, just before the solver is called.

@@ -1,10 +1,12 @@
 #pragma once
-// Checks made before a run starts, beyond the per-field checks of the scenario loader, and the
-// dynamic loop's test that the simulated robot is still where a robot can be.
+// Checks made before a run starts, beyond the per-field checks of the scenario loader, the
+// dynamic loop's test that the simulated robot is still where a robot can be, and the text that
+// says why a run diverged.
 #include <cstddef>
 #include <string>
 
 #include "ikb/core/bounds.hpp"
+#include "ikb/runner/metrics.hpp"
 #include "ikb/runner/scenario.hpp"
 #include "ikb/sim/robot_model.hpp"
 
@@ -26,11 +28,17 @@ bool is_plain_name(const std::string& name);
 // approach, and a trace of at most `max_trace_mb` MB. Throws InputError naming the key to change.
 void check_run_size(const Scenario& scenario);
 
-// The initial posture lies within the model's joint limits. Throws InputError naming the joint.
-void check_start(const Scenario& scenario, const RobotModel& model);
+// The first joint (0-based) of `posture` outside the limits (to kStartTolerance), with `why`
+// saying its value and the allowed range; -1 if none. The scenario loader rejects such a start.
+inline constexpr double kStartTolerance = 1e-12;  // rad
+int outside_limits(const JointVec& posture, const JointLimits& limits, std::string& why);
 
-// Empty if every joint of θ is finite and within its limits (to kDivergedJointExcess); else why
-// not, with the time and the joint ("joint 4 at 12.1 rad at t = 1.4 s, beyond [-2.09, 2.09] rad").
-std::string joint_excursion(const JointVec& theta, const JointLimits& limits, double t);
+// False if every joint of θ is finite and within its limits (to kDivergedJointExcess); else true,
+// with `d` saying which joint, its value and the limit it crossed at time t.
+bool joint_excursion(const JointVec& theta, const JointLimits& limits, double t, Divergence& d);
+
+// One line saying when and why a run diverged, e.g. "joint 4 at 12.1 rad at t = 1.4 s, beyond
+// its upper limit 2.094 rad by more than 0.05 rad".
+std::string describe(const Divergence& d);
 
 }  // namespace ikb
