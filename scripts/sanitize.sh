@@ -1,14 +1,24 @@
 #!/usr/bin/env bash
-# The asan preset (address + undefined behaviour, build/asan): builds the CLI and the fuzz
-# replayer and runs under the sanitizers the bad-input table (bad_inputs.table), the fuzz
-# regression corpus (fuzz.regressions) and the output-folder fault tests (faults.output_folders).
-# Not yet: the GoogleTest unit tests (ikb_tests built with the asan preset exits 1, without
-# output, at gtest's --gtest_list_tests discovery; to be investigated), and the end-to-end runs.
+# The sanitizer stage of CI (scripts/test.sh runs it after the release tests). The asan preset
+# (build/asan: clang-14, address + undefined behaviour, libFuzzer's coverage) builds the CLI, the
+# unit tests, the fuzz replayer and the fuzzer; ctest runs under the sanitizers the unit tests
+# (ikb_tests), the bad-input table, the fuzz regressions and the output-folder fault tests; then
+# FUZZ_SECONDS of fuzzing (scripts/fuzz.sh). Usage: scripts/sanitize.sh [FUZZ_SECONDS] (default 60;
+# 0: none).
+# Not run here (they stay in the release ctest): simulation.* (ikb_simulation_tests: whole 60 s
+# simulations per suite, minutes each under ASan), report.* (the whole report and headless
+# Chromium), the perf and accuracy gates (Release only), and QpPdnn.FixedPoint* (thousands of
+# network steps: over 600 s under the sanitizers). Leaks inside libOSMesa are suppressed
+# (tests/sanitizers/lsan.supp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+fuzz_seconds="${1:-60}"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake --preset asan "${launcher[@]}" >/dev/null
-cmake --build --preset asan -j "$(nproc)" --target ikbench ikb_fuzz_replay
+cmake --build --preset asan -j "$(nproc)" --target ikbench ikb_tests ikb_fuzz_replay ikb_fuzz_parsers
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-ctest --preset asan -j "$(nproc)" -R '^(bad_inputs|fuzz|faults)\.'
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp"
+slow='^(simulation|report|perf|accuracy)\.|^QpPdnn\.FixedPoint'
+ctest --preset asan -j "$(nproc)" -E "$slow"
+[[ "$fuzz_seconds" == 0 ]] || bash scripts/fuzz.sh "$fuzz_seconds"
