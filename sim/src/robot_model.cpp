@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <array>
 
 #include "ikb/core/error.hpp"
@@ -22,7 +23,12 @@ void RobotModel::Deleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 RobotModel::RobotModel(const std::string& mjcf_path) : path_(mjcf_path) {
   std::array<char, 1024> err{};
   model_.reset(mj_loadXML(mjcf_path.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
-  if (!model_) throw InputError(mjcf_path + ": cannot load MJCF model: " + err.data());
+  if (!model_) {
+    std::string why = err.data();  // MuJoCo's message spans lines: one line here
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    while (!why.empty() && why.back() == ' ') why.pop_back();
+    throw InputError(mjcf_path + ": cannot load MJCF model: " + why);
+  }
   const mjModel* m = model_.get();
 
   const int n = m->njnt;
