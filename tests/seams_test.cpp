@@ -115,7 +115,8 @@ TEST(SixJointArm, PostureAndHAreSizedByTheModel) {
   }
 }
 
-// Every metric of the table is written; kinematic runs leave the servo metrics undefined.
+// Every metric of the table is written; kinematic runs leave the servo metrics undefined, and a
+// run that did not diverge the diverged_* ones.
 TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
   sc.duration = 0.2;
@@ -123,8 +124,9 @@ TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   const RunResult r = run_kinematic(sc, *model, "qp-pdnn");
   ASSERT_EQ(r.summary.values.size(), metric_table().size());
   for (std::size_t i = 0; i < metric_table().size(); ++i) {
-    const bool servo = metric_table()[i].key.rfind("servo_", 0) == 0;
-    EXPECT_EQ(std::isnan(r.summary.values[i]), servo) << metric_table()[i].key;
+    const std::string& key = metric_table()[i].key;
+    const bool undefined = key.rfind("servo_", 0) == 0 || key.rfind("diverged_", 0) == 0;
+    EXPECT_EQ(std::isnan(r.summary.values[i]), undefined) << key;
   }
   // peak ‖θ̈‖ is the largest backward difference of θ̇ between rows of [0, T]
   double peak = 0;
