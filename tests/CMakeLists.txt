@@ -8,6 +8,7 @@ include(GoogleTest)
 add_executable(ikb_tests
   bounds_test.cpp
   contract_test.cpp
+  divergence_test.cpp
   pdnn_test.cpp
   qp_exact_test.cpp
   dls_test.cpp

@@ -116,7 +116,8 @@ TEST(SixJointArm, PostureAndHAreSizedByTheModel) {
 }
 
 // Every metric of the table is written; kinematic runs leave the servo metrics undefined, and a
-// path that stays within the reach the outside-the-reach ones.
+// path that stays within the reach the outside-the-reach ones, and a run that did not diverge
+// the diverged_* ones.
 TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
   sc.duration = 0.2;
@@ -125,8 +126,9 @@ TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   ASSERT_EQ(r.summary.values.size(), metric_table().size());
   for (std::size_t i = 0; i < metric_table().size(); ++i) {
     const std::string& key = metric_table()[i].key;
-    const bool undefined = key.rfind("servo_", 0) == 0 || key == "mean_error_unreachable_m" ||
-                           key == "max_error_unreachable_m" || key == "max_beyond_reach_m";
+    const bool undefined = key.rfind("servo_", 0) == 0 || key.rfind("diverged_", 0) == 0 ||
+                           key == "mean_error_unreachable_m" || key == "max_error_unreachable_m" ||
+                           key == "max_beyond_reach_m";
     EXPECT_EQ(std::isnan(r.summary.values[i]), undefined) << key;
   }
   // peak ‖θ̈‖ is the largest backward difference of θ̇ between rows of [0, T]

@@ -13,10 +13,11 @@ namespace {
 
 constexpr const char* kMagic = "ikbench-case 1";
 
-// The descriptors of a run (solver, scenario, trajectory, k, period_s, dt, duration, status).
+// The descriptors of a run (solver, scenario, trajectory, k, period_s, dt, duration, status,
+// diverged_reason), as in summary.json.
 void append_descriptors(std::string& out, const std::string& solver, const std::string& scenario,
                         const std::string& trajectory, double k, double period, double dt, double duration,
-                        const std::string& status) {
+                        const std::string& status, const std::string& diverged_reason) {
   append_csv_field(out, solver), out += ',';
   append_csv_field(out, scenario), out += ',';
   append_csv_field(out, trajectory), out += ',';
@@ -24,7 +25,8 @@ void append_descriptors(std::string& out, const std::string& solver, const std::
   append_csv_number(out, period), out += ',';
   append_csv_number(out, dt), out += ',';
   append_csv_number(out, duration), out += ',';
-  append_csv_field(out, status);
+  append_csv_field(out, status), out += ',';
+  append_csv_field(out, diverged_reason);
 }
 
 // ",v1,v2...": the metrics of the table whose machine_dependent flag is `timing` (empty fields
@@ -35,7 +37,7 @@ void append_metrics(std::string& out, const Summary* s, bool timing) {
     if (table[i].machine_dependent != timing) continue;
     out += ',';
     if (!s) continue;
-    if (table[i].kind == MetricKind::count) out += std::to_string(static_cast<long long>(s->values.at(i)));
+    if (table[i].kind == MetricKind::count && std::isfinite(s->values.at(i))) out += std::to_string(static_cast<long long>(s->values.at(i)));
     else append_csv_number(out, s->values.at(i));
   }
 }
@@ -83,13 +85,14 @@ void append_csv_value(std::string& out, const std::string& v) {
     append_csv_field(out, v);
 }
 
-std::string result_columns() { return "solver,scenario,trajectory,k,period_s,dt,duration,status" + metric_header(false); }
+std::string result_columns() { return "solver,scenario,trajectory,k,period_s,dt,duration,status,diverged_reason" + metric_header(false); }
 std::string timing_columns() { return metric_header(true); }
 
 CaseRecord record_of(const std::string& id, const Summary& s) {
   CaseRecord r;
   r.id = id;
-  append_descriptors(r.row, s.solver, s.scenario, s.trajectory, s.k, s.period_s, s.dt, s.duration, s.status);
+  append_descriptors(r.row, s.solver, s.scenario, s.trajectory, s.k, s.period_s, s.dt, s.duration, s.status,
+                     s.diverged_reason);
   append_metrics(r.row, &s, false);
   append_csv_field(r.timing, s.solver);
   append_metrics(r.timing, &s, true);
@@ -104,7 +107,7 @@ CaseRecord failed_record(const std::string& id, const Scenario& sc, const std::s
   r.error = one_line(error);
   const double k = sc.trajectory_params.has("k") ? sc.trajectory_params.number("k") : NAN;
   append_descriptors(r.row, solver, sc.name, sc.trajectory_type, k, sc.trajectory ? sc.trajectory->period() : NAN,
-                     sc.dt, sc.duration, "failed");
+                     sc.dt, sc.duration, "failed", "");
   append_metrics(r.row, nullptr, false);
   append_csv_field(r.timing, solver);
   append_metrics(r.timing, nullptr, true);

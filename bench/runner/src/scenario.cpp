@@ -19,6 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Whether `path` names a regular file; "" if so, else why not (a path the system refuses, e.g. a
+// name too long, is an answer here, not an exception).
+std::string not_a_file(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return {};
+  return "file '" + path + "' not found (paths are relative to the scenario file)" +
+         (ec ? ": " + ec.message() : std::string());
+}
+
 bool positive(double v) { return v > 0; }
 bool non_negative(double v) { return v >= 0; }
 bool any(double) { return true; }
@@ -248,8 +257,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     if (f.has("urdf"))
       f.fail(f.child("urdf"), "urdf", "not with robot: (the KDL peers read the robot: URDF itself)");
     urdf_robot.urdf = (fs::path(path).parent_path() / robot_urdf).lexically_normal().string();
-    if (!fs::is_regular_file(urdf_robot.urdf))
-      f.fail(f.child("robot"), "robot", "file '" + urdf_robot.urdf + "' not found (paths are relative to the scenario file)");
+    if (const std::string why = not_a_file(urdf_robot.urdf); !why.empty()) f.fail(f.child("robot"), "robot", why);
     f.string("ee_link", urdf_robot.ee_link);
     if (urdf_robot.ee_link.empty())
       f.fail(f.child("robot"), "ee_link", "required with robot: the URDF link whose frame carries the flange");
@@ -265,8 +273,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     for (const char* key : {"ee_link", "ee_offset"})
       if (f.has(key)) f.fail(f.child(key), key, "only with robot: (a URDF); a model: scene has its own site");
     s.model = (fs::path(path).parent_path() / model).lexically_normal().string();
-    if (!fs::is_regular_file(s.model))
-      f.fail(f.child("model"), "model", "file '" + s.model + "' not found (paths are relative to the scenario file)");
+    if (const std::string why = not_a_file(s.model); !why.empty()) f.fail(f.child("model"), "model", why);
   }
   const char* model_key = robot_urdf.empty() ? "model" : "robot";
   // n and the limits come from the model: every joint-sized key below is checked against them
@@ -292,6 +299,13 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   f.integer("seed", seed, 0, (1LL << 62));
   s.seed = static_cast<std::uint64_t>(seed);
   f.vector("initial_posture", s.initial_posture, any, "finite angles in rad, one per joint of the model");
+  std::string why;
+  if (const int j = outside_limits(s.initial_posture, robot->limits(), why); j >= 0) {
+    const std::string field = "initial_posture[" + std::to_string(j) + "]";
+    if (!f.has("initial_posture")) f.fail(YAML::Node(), field, "not given, so 0; " + why + " in " + s.model);
+    const YAML::Node posture = f.child("initial_posture");
+    f.fail(posture[static_cast<std::size_t>(j)], field, why + " in " + s.model);
+  }
   if (f.has("approach")) {
     YamlFields a(f.child("approach"), path, "approach.");
     a.number("duration", s.approach_duration, non_negative, "a finite number >= 0 (s)");
@@ -367,8 +381,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
 
   if (!urdf.empty()) {
     s.urdf = (fs::path(path).parent_path() / urdf).lexically_normal().string();
-    if (!fs::is_regular_file(s.urdf))
-      f.fail(f.child("urdf"), "urdf", "file '" + s.urdf + "' not found (paths are relative to the scenario file)");
+    if (const std::string why = not_a_file(s.urdf); !why.empty()) f.fail(f.child("urdf"), "urdf", why);
   }
   s.validate();
   return s;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -135,7 +136,7 @@ Sweep load_sweep(const std::string& path) {
     values.push_back(std::move(vs));
     key_nodes.push_back(kv.first);
   }
-  YAML::Node scenario_root;  // the scenario file, read once for every case
+  YAML::Node scenario_root;  // the scenario file, read once; each case overlays a clone of it
   try {
     scenario_root = load_scenario_yaml(sw.scenario_file);
   } catch (const InputError& e) {
@@ -180,7 +181,7 @@ Sweep load_sweep(const std::string& path) {
         const std::string& k = sw.keys[d];
         const std::string what = e.what();
         const std::string field = k == "solver" ? "solvers" : k;
-        if (what.find(": " + field + ":") != std::string::npos)
+        if (what.find(": " + field + ":") != std::string::npos || what.find(": " + field + "[") != std::string::npos)
           culprit = where(path, key_nodes[d]) + ": grid: " + k + " = " + sc.values[d];
       }
       if (culprit.empty()) {
@@ -236,8 +237,8 @@ void parallel_cases(std::size_t n, unsigned jobs, Work work, Done done) {
   if (error) std::rethrow_exception(error);
 }
 
-// Each distinct model of the cases, compiled once (shared_model); an unknown site or a start
-// outside the limits fails here, before anything runs.
+// Each distinct model of the cases, compiled once (shared_model); an unknown site fails here,
+// before anything runs (the loader has already refused a start outside the limits).
 std::map<std::string, std::shared_ptr<const RobotModel>> case_models(const Sweep& sweep,
                                                                      const std::vector<std::size_t>& cases) {
   std::map<std::string, std::shared_ptr<const RobotModel>> models;
@@ -246,7 +247,6 @@ std::map<std::string, std::shared_ptr<const RobotModel>> case_models(const Sweep
     auto& m = models[sc.model];
     if (!m) m = shared_model(sc.model);
     m->site_id(sc.site);
-    check_start(sc, *m);
   }
   return models;
 }
