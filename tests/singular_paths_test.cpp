@@ -81,7 +81,7 @@ TEST(ElbowScenario, StaysJustInsideTheReachAndEverySolverRuns) {
     for (const auto& name : sc.solvers) {
       SCOPED_TRACE(name);
       const RunResult r = run_kinematic(sc, *model, name);
-      EXPECT_NE(r.summary.status, "diverged") << r.failure;
+      EXPECT_NE(r.summary.status, "diverged") << r.summary.diverged_reason;
       for (const auto& row : r.trace) ASSERT_TRUE(row.q.allFinite() && row.dq.allFinite()) << row.t;
       EXPECT_EQ(r.summary.metric("time_unreachable_s"), 0);
       if (solver_entry(name).takes_bounds) {
@@ -104,7 +104,7 @@ TEST_P(EverySolverOnReach, NoNanBoundsHeldErrorAtLeastTheOvershoot) {
   for (const auto& name : sc.solvers) {
     SCOPED_TRACE(name);
     const RunResult r = run_kinematic(sc, *model, name);
-    EXPECT_NE(r.summary.status, "diverged") << r.failure;
+    EXPECT_NE(r.summary.status, "diverged") << r.summary.diverged_reason;
     ASSERT_EQ(r.summary.metric("completed_s"), sc.duration);
     double beyond_sum = 0, error_sum = 0;
     long long outside = 0;
