@@ -177,7 +177,9 @@ TEST(Sim, AxisAnchorJacobianEqualsMujocosJacSite) {
 
 // issue 14: set_positions computes only the frames, axes and anchors the loop reads
 // (sim/src/chain_kinematics.cpp); mj() runs MuJoCo's full mj_kinematics: the site frame and both
-// Jacobians (joint axes, anchors) must agree to 1e-12. Returns the largest difference.
+// Jacobians (joint axes, anchors) must agree to 1e-12, and (issue 11) the kinetic energy from
+// body velocities must equal ½θ̇ᵀM(θ)θ̇ with MuJoCo's M to 1e-12 relative. Returns the largest
+// difference.
 double chain_vs_mujoco(const std::string& scene, const std::string& site, int trials) {
   const RobotModel model(scene);
   RobotData data(model);
@@ -188,14 +190,22 @@ double chain_vs_mujoco(const std::string& scene, const std::string& site, int tr
     data.set_positions(test::random_posture(model.limits(), rng));
     const Eigen::Vector3d p = data.site_position(ee);
     const Eigen::Matrix3d R = data.site_rotation(ee);
+    JointVec qdot(model.dof());
+    for (int j = 0; j < model.dof(); ++j) qdot(j) = std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
+    const double ke = data.kinetic_energy(qdot);
     PositionJacobian Jp, Jr, Mp, Mr;
     data.site_jacobian(ee, Jp, Jr);
     data.mj();  // the full mj_kinematics for the same θ
     data.site_jacobian(ee, Mp, Mr);
+    JointMat M;
+    data.inertia(M);
+    const double ke_M = 0.5 * qdot.dot(M * qdot);
     EXPECT_GT(p.norm(), 0.05) << scene;  // a real pose, not zeros on both sides
+    EXPECT_GT(ke_M, 1e-3) << scene;
     worst = std::max({worst, (p - data.site_position(ee)).cwiseAbs().maxCoeff(),
                       (R - data.site_rotation(ee)).cwiseAbs().maxCoeff(),
-                      (Jp - Mp).cwiseAbs().maxCoeff(), (Jr - Mr).cwiseAbs().maxCoeff()});
+                      (Jp - Mp).cwiseAbs().maxCoeff(), (Jr - Mr).cwiseAbs().maxCoeff(),
+                      std::abs(ke - ke_M) / ke_M});
   }
   return worst;
 }
@@ -217,8 +227,8 @@ TEST(Sim, ChainKinematicsEqualsMujocosOnTiltedOffCentreJoints) {
       <geom type="sphere" size="0.05" mass="1"/>
       <body pos="0 0.3 0.1" quat="0.7 0.1 -0.7 0.1">
         <joint name="j2" type="hinge" axis="0 1 0" range="-2 2" limited="true"/>
-        <joint name="j3" type="hinge" axis="1 2 3" pos="0.1 0 0" range="-2 2" limited="true"/>
-        <geom type="sphere" size="0.05" mass="1"/>
+        <joint name="j3" type="hinge" axis="1 2 3" pos="0.1 0 0" range="-2 2" limited="true" armature="0.2"/>
+        <geom type="box" size="0.05 0.1 0.02" pos="0.1 0.05 0" euler="10 20 30" mass="1"/>
         <body pos="0.2 0 0.3" euler="90 0 0">
           <joint name="j4" type="hinge" axis="0 0 1" pos="0 0.05 0" range="-2 2" limited="true"/>
           <geom type="sphere" size="0.05" mass="1"/>

@@ -6,6 +6,8 @@
 //                             iterations (mean per step), non_ok (share of steps not Status::ok)
 //   BM_Kinematics             RobotData::set_positions + site_jacobian (3 × n); /mujoco: with
 //                             MuJoCo's full mj_kinematics (before issue 14)
+//   BM_KineticEnergy          set_positions + RobotData::kinetic_energy; /mujoco: mj_kinematics
+//                             and M(θ) from mj_crb (before issues 14 and 11)
 //   BM_FullControlStep/<name> the runner's StepBuilder (kinematics, Jacobian, ṙ of eq. 30, ξ± of
 //                             eq. 10) + solve: one iteration of the control loop without the trace
 //                             row and the metrics (problem_recorder.hpp, FullStep); /mujoco: with
@@ -89,6 +91,24 @@ void BM_Kinematics(benchmark::State& state, bool mujoco) {
 }
 BENCHMARK_CAPTURE(BM_Kinematics, , false);
 BENCHMARK_CAPTURE(BM_Kinematics, mujoco, true);  // mj_kinematics, as before issue 14
+
+// set_positions at a recorded θ, then ½θ̇ᵀM(θ)θ̇: the chain frames and the energy from body
+// velocities, or (/mujoco, as before issues 14 and 11) mj_kinematics, then mj_comPos + mj_crb +
+// mj_fullM and the quadratic form. Minus BM_Kinematics: the energy's own cost.
+void BM_KineticEnergy(benchmark::State& state, bool mujoco) {
+  Fixture& f = fixture();
+  RobotData data(f.model);
+  data.use_mujoco_kinematics(mujoco);
+  const JointVec qdot = JointVec::Constant(f.model.dof(), 0.3);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    data.set_positions(f.steps[i].problem.theta);
+    benchmark::DoNotOptimize(data.kinetic_energy(qdot));
+    if (++i == f.steps.size()) i = 0;
+  }
+}
+BENCHMARK_CAPTURE(BM_KineticEnergy, , false);
+BENCHMARK_CAPTURE(BM_KineticEnergy, mujoco, true);
 
 void BM_FullControlStep(benchmark::State& state, const std::string& name, bool mujoco) {
   Fixture& f = fixture();

@@ -14,9 +14,17 @@ bool chain_kinematics_applies(const mjModel* m) {
 
 namespace {
 
-// Row-major 3 × 3 helpers: r = Av, C = AB.
+// Row-major 3 × 3 helpers: r = Av, C = AB, r = Aᵀv; c = a × b.
 inline void mat_vec(double* r, const double* A, const double* v) {
   for (int i = 0; i < 3; ++i) r[i] = A[3 * i] * v[0] + A[3 * i + 1] * v[1] + A[3 * i + 2] * v[2];
+}
+inline void mat_t_vec(double* r, const double* A, const double* v) {
+  for (int i = 0; i < 3; ++i) r[i] = A[i] * v[0] + A[3 + i] * v[1] + A[6 + i] * v[2];
+}
+inline void cross(double* c, const double* a, const double* b) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
 }
 inline void mat_mat(double* C, const double* A, const double* B) {
   for (int i = 0; i < 3; ++i)
@@ -45,9 +53,19 @@ ChainKinematics::ChainKinematics(const mjModel* m) {
       b.permutation = nonzero == 1;
     }
     bodies_.push_back(b);
+    Inertial in{m->body_mass[i], {}, {}};
+    double iR[9];  // principal axes in the body frame
+    mju_quat2Mat(iR, m->body_iquat + 4 * i);
+    for (int r = 0; r < 3; ++r) {
+      in.pos[r] = m->body_ipos[3 * i + r];
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) in.I[3 * r + c] += iR[3 * r + k] * m->body_inertia[3 * i + k] * iR[3 * c + k];
+    }
+    inertials_.push_back(in);
   }
+  velocity_.assign(6 * static_cast<std::size_t>(m->nbody), 0.0);
   for (int j = 0; j < m->njnt; ++j) {
-    Joint jt{j, m->jnt_qposadr[j], {}, {}, false, false};
+    Joint jt{j, m->jnt_qposadr[j], m->jnt_dofadr[j], m->dof_armature[m->jnt_dofadr[j]], {}, {}, false, false};
     for (int k = 0; k < 3; ++k) {
       jt.axis[k] = m->jnt_axis[3 * j + k];
       jt.pos[k] = m->jnt_pos[3 * j + k];
@@ -131,6 +149,51 @@ void ChainKinematics::operator()(const mjModel* m, mjData* d) const {
     for (int k = 0; k < 3; ++k) d->site_xpos[3 * s + k] += d->xpos[3 * st.body + k];
     mat_mat(d->site_xmat + 9 * s, d->xmat + 9 * st.body, st.R);
   }
+}
+
+double ChainKinematics::kinetic_energy(const mjData* d, const double* qvel) {
+  double* __restrict vel = velocity_.data();  // body 0 (the world) stays at rest: zeros
+  const double* __restrict xpos = d->xpos;
+  const double* __restrict xmat = d->xmat;
+  const double* __restrict xaxis = d->xaxis;
+  const double* __restrict xanchor = d->xanchor;
+  double twice = 0.0;  // 2·KE
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const Body& body = bodies_[b];
+    const int i = static_cast<int>(b) + 1;
+    const double* x = xpos + 3 * i;
+    const double* wp = vel + 6 * body.parent;  // the parent's ω and origin velocity
+    double w[3] = {wp[0], wp[1], wp[2]}, v[3], r[3], c[3];
+    for (int k = 0; k < 3; ++k) r[k] = x[k] - xpos[3 * body.parent + k];
+    cross(c, w, r);
+    for (int k = 0; k < 3; ++k) v[k] = wp[3 + k] + c[k];
+    for (int jj = 0; jj < body.joints; ++jj) {  // each hinge's twist θ̇ⱼ(aⱼ, aⱼ × (x − oⱼ))
+      const Joint& jt = joints_[static_cast<std::size_t>(body.first_joint + jj)];
+      const double qd = qvel[jt.dofadr];
+      const double* a = xaxis + 3 * jt.id;
+      for (int k = 0; k < 3; ++k) r[k] = x[k] - xanchor[3 * jt.id + k];
+      cross(c, a, r);
+      for (int k = 0; k < 3; ++k) {
+        w[k] += qd * a[k];
+        v[k] += qd * c[k];
+      }
+      twice += jt.armature * qd * qd;
+    }
+    for (int k = 0; k < 3; ++k) vel[6 * i + k] = w[k], vel[6 * i + 3 + k] = v[k];
+    // in the body frame (ω_b = Rᵀω, v_b = Rᵀv): ‖v_c‖² = ‖v_b + ω_b × c‖², c the centre of mass,
+    // and ω_bᵀ I_b ω_b with I_b the inertia about it (precomputed: iR diag(I) iRᵀ)
+    const Inertial& in = inertials_[b];
+    const double* R = xmat + 9 * i;
+    double wb[3], vb[3];
+    mat_t_vec(wb, R, w);
+    mat_t_vec(vb, R, v);
+    cross(c, wb, in.pos);
+    for (int k = 0; k < 3; ++k) twice += in.mass * (vb[k] + c[k]) * (vb[k] + c[k]);
+    const double* I = in.I;  // symmetric, row-major
+    twice += wb[0] * (I[0] * wb[0] + 2.0 * (I[1] * wb[1] + I[2] * wb[2])) +
+             wb[1] * (I[4] * wb[1] + 2.0 * I[5] * wb[2]) + wb[2] * I[8] * wb[2];
+  }
+  return 0.5 * twice;
 }
 
 }  // namespace ikb::sim

@@ -24,10 +24,17 @@ class ChainKinematics {
   // frames (site_xpos, site_xmat). Not computed: xquat, xipos, ximat, geom_xpos, geom_xmat.
   // m must be the model given to the constructor (or a copy of it). No allocation.
   void operator()(const mjModel* m, mjData* d) const;
+  // ½θ̇ᵀM(θ)θ̇ for θ̇ = qvel (nv values) at the frames operator() last wrote into d: Σ over bodies
+  // of ½(m‖v_c‖² + ωᵀIω) plus ½Σ armature·θ̇², from each body's ω and origin velocity propagated
+  // down the tree (ωᵢ = ω_p + Σ θ̇ⱼaⱼ, vᵢ = v_p + ω_p × (xᵢ − x_p) + Σ θ̇ⱼ aⱼ × (xᵢ − oⱼ)). The same
+  // quadratic form as MuJoCo's mj_crb (which adds the armature to M's diagonal) without M: no
+  // mj_kinematics, mj_comPos or mj_crb (issue 11). No allocation.
+  double kinetic_energy(const mjData* d, const double* qvel);
 
  private:
   struct Joint {
-    int id, qadr;
+    int id, qadr, dofadr;
+    double armature;
     double axis[3], pos[3];  // local axis and anchor
     bool z_axis;             // axis = (0, 0, 1): the rotation turns the first two columns
     bool centred;            // anchor at the body origin
@@ -40,6 +47,10 @@ class ChainKinematics {
     int perm[3];
     double sign[3];
   };
+  struct Inertial {  // from MuJoCo's body_mass, body_ipos, body_inertia and body_iquat
+    double mass, pos[3];
+    double I[9];  // inertia about the centre of mass in the body frame, iR diag(I) iRᵀ
+  };
   struct Site {
     int body;
     double pos[3], R[9];
@@ -47,6 +58,8 @@ class ChainKinematics {
   std::vector<Body> bodies_;  // bodies 1 .. nbody − 1
   std::vector<Joint> joints_;
   std::vector<Site> sites_;
+  std::vector<Inertial> inertials_;  // bodies 1 .. nbody − 1
+  std::vector<double> velocity_;     // 6 per body (ω, then v of the origin): kinetic_energy's scratch
 };
 
 }  // namespace ikb::sim

@@ -131,6 +131,12 @@ void RobotData::inertia(JointMat& M) {
   M = scratch_;
 }
 
+double RobotData::kinetic_energy(const JointVec& qdot) {
+  if (chain_) return chain_kin_->kinetic_energy(data_.get(), qdot.data());
+  inertia(scratch_kinetic_);
+  return 0.5 * qdot.dot(scratch_kinetic_ * qdot);
+}
+
 void RobotData::gravity_torque(const JointVec& theta, JointVec& tau) {
   set_positions(theta);
   ensure_com();  // cinert, cdof

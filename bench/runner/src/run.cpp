@@ -13,10 +13,11 @@ namespace ikb {
 double Summary::metric(const std::string& key) const { return values.at(metric_index(key)); }
 
 RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::string& solver_name,
-                        const StepHook& hook, TraceMode trace) {
+                        const StepHook& hook, TraceMode trace, Kinematics kinematics) {
   const SolverEntry& entry = solver_entry(solver_name);
   auto solver = make_solver(sc, solver_name);
   RobotData data(model);
+  data.use_mujoco_kinematics(kinematics == Kinematics::mujoco);
   const bool accel = sc.level == Level::acceleration;
   StepBuilder builder(sc, model, data, sc.initial_posture);
   const StepCounts& n = builder.counts();
@@ -24,15 +25,13 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
 
   Problem p = builder.initial_problem();
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
-  JointMat M;
+  const bool mass = sc.h_mode == HMode::mass;
   JointVec theta = sc.initial_posture, qdot = JointVec::Zero(model.dof()), out;
   const StepKinematics& k = builder.kinematics();
 
   for (long long i = 0; i < n.total; ++i) {
     const double t = static_cast<double>(i - n.approach) * sc.dt;
-    builder.build(t, theta, qdot, p);  // eqs. 30 and 10 (or 21 and 26)
-    if (sc.h_mode == HMode::mass && !accel) M = p.H;
-    else data.inertia(M);              // for ½θ̇ᵀM(θ)θ̇
+    builder.build(t, theta, qdot, p);  // eqs. 30 and 10 (or 21 and 26); data is at θ
     if (hook) hook(StepView{t, k.rd, k.vd, p});
 
     if (!rec.solve(*solver, p, out, t)) break;  // diverged: nothing non-finite reaches the trace
@@ -41,7 +40,11 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     // Euler, so that θ of the next row is θ + Δt θ̇ as at the velocity level)
     qdot = accel ? JointVec(qdot + sc.dt * out) : out;
     if (accel && !rec.velocity_bounded(qdot, t)) break;
-    rec.record(t, theta, qdot, k.r, k.rd, sc.h_mode == HMode::mass ? M : H_fixed, M, k.rot_error);
+    // ½θ̇ᵀM(θ)θ̇: with H = M(θ) at the velocity level the builder has M in p.H, else from the
+    // body velocities (no M needed)
+    const double ke_true = mass && !accel ? 0.5 * qdot.dot(p.H * qdot) : data.kinetic_energy(qdot);
+    const double ke = mass ? ke_true : 0.5 * qdot.dot(H_fixed * qdot);
+    rec.record(t, theta, qdot, k.r, k.rd, ke, ke_true, k.rot_error);
 
     theta += sc.dt * qdot;  // eq. 32
     if (!entry.takes_bounds) theta = theta.cwiseMax(model.limits().lower).cwiseMin(model.limits().upper);

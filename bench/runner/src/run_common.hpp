@@ -67,10 +67,10 @@ class RunRecorder {
   }
 
   // The trace row of the last solve: θ and θ̇ of the step, the flange at θ and the desired
-  // point, ‖r − r_d‖, ½θ̇ᵀHθ̇ with the scenario's H (H_ke), ½θ̇ᵀM(θ)θ̇, the orientation error.
-  // `servo` (dynamic mode) is what the servos did with the previous command.
+  // point, ‖r − r_d‖, ke = ½θ̇ᵀHθ̇ with the scenario's H, ke_true = ½θ̇ᵀM(θ)θ̇, the orientation
+  // error. `servo` (dynamic mode) is what the servos did with the previous command.
   void record(double t, const JointVec& theta, const JointVec& qdot, const Eigen::Vector3d& x,
-              const Eigen::Vector3d& xd, const JointMat& H_ke, const JointMat& M, double err_rot,
+              const Eigen::Vector3d& xd, double ke, double ke_true, double err_rot,
               const ServoSample* servo = nullptr) {
     TraceRow& row = trace_[keep_ ? rows_ : 0];
     ++rows_;
@@ -80,8 +80,8 @@ class RunRecorder {
     row.x = x;
     row.xd = xd;
     row.err = (x - xd).norm();
-    row.ke = 0.5 * qdot.dot(H_ke * qdot);
-    row.ke_true = 0.5 * qdot.dot(M * qdot);
+    row.ke = ke;
+    row.ke_true = ke_true;
     row.err_rot = err_rot;
     StepSample s;
     s.t = t;

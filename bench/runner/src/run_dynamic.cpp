@@ -88,7 +88,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
 
     const Eigen::AngleAxisd rot_err(R_desired * R.transpose());
     const double err_rot = rot_err.angle();
-    const JointMat& H_ke = sc.h_mode == HMode::mass ? M : H_fixed;
+    const double ke_true = 0.5 * out.dot(M * out);
+    const double ke = sc.h_mode == HMode::mass ? ke_true : 0.5 * out.dot(H_fixed * out);
 
     theta_cmd += sc.dt * out;  // eq. 32, on the command
     if (!entry.takes_bounds)
@@ -114,7 +115,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
       servo.force_ratio = std::max(servo.force_ratio, physics.max_servo_force_ratio());
     }
     // the row of this step; the servo errors measured at its start refer to the previous command
-    rec.record(t, theta, out, x, k.rd, H_ke, M, err_rot, &servo);
+    rec.record(t, theta, out, x, k.rd, ke, ke_true, err_rot, &servo);
     // the simulation blew up or a joint left its limits: end as diverged, with the reason
     if (joint_excursion(physics.qpos(), model.limits(), t + sc.dt, divergence)) {
       rec.physics_diverged(divergence);

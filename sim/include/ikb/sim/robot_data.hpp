@@ -27,8 +27,8 @@ class RobotData {
   // mj_kinematics runs when the inertia, the gravity torque or mj() needs it.
   void set_positions(const JointVec& theta);
   const JointVec& positions() const { return theta_; }
-  // Always run MuJoCo's full mj_kinematics in set_positions (the behaviour before issue 14; for
-  // side-by-side benchmarks and cross-checks).
+  // Always run MuJoCo's full mj_kinematics in set_positions and take kinetic_energy from M(θ)
+  // (the behaviour before issues 14 and 11; for side-by-side benchmarks and cross-checks).
   void use_mujoco_kinematics(bool on);
 
   // World position of a site, metres.
@@ -47,6 +47,10 @@ class RobotData {
   void site_jacobian_mujoco(int site, PositionJacobian& Jp, PositionJacobian& Jr);
   // n × n joint-space inertia matrix M(θ), by mj_comPos + mj_crb + mj_fullM.
   void inertia(JointMat& M);
+  // ½θ̇ᵀM(θ)θ̇ at the current θ: for a chain of hinges from the body velocities without M
+  // (sim/src/chain_kinematics.hpp, equal to the quadratic form to rounding, tests/sim_test.cpp);
+  // with use_mujoco_kinematics(true) or another model, from inertia().
+  double kinetic_energy(const JointVec& qdot);
 
   // τ_g(θ): the gravity part of MuJoCo's bias force (what qfrc_bias holds at zero velocity),
   // by mj_rne with θ̇ = 0 and no acceleration. Sets θ (as set_positions) and leaves this data's
@@ -105,6 +109,7 @@ class RobotData {
   bool chain_ = false;              // set_positions uses chain_kin_
   bool kinematics_valid_ = false;   // the full mj_kinematics ran for θ
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxDof, kMaxDof> scratch_;
+  JointMat scratch_kinetic_;  // M(θ) for kinetic_energy's MuJoCo path
 };
 
 }  // namespace ikb

@@ -70,10 +70,16 @@ using StepHook = std::function<void(const StepView&)>;
 // step for the trace (sweeps: `trace: none`).
 enum class TraceMode { keep, none };
 
+// How the loop computes its kinematics: `chain` (sim/src/chain_kinematics.hpp: frames, axes
+// and ½θ̇ᵀM(θ)θ̇ from body velocities) or `mujoco` (mj_kinematics every step and M(θ) by mj_crb,
+// as before issues 14 and 11: for side-by-side benchmarks; the same results to rounding).
+enum class Kinematics { chain, mujoco };
+
 // Throws InputError for set-up problems (unknown solver or site); never throws in the loop.
 // `hook`, if set, is called at every control step (e.g. to record the problems for benchmarks).
 RunResult run_kinematic(const Scenario& scenario, const RobotModel& model, const std::string& solver,
-                        const StepHook& hook = {}, TraceMode trace = TraceMode::keep);
+                        const StepHook& hook = {}, TraceMode trace = TraceMode::keep,
+                        Kinematics kinematics = Kinematics::chain);
 
 // Dynamic mode (`mode: dynamic`, bench/runner/src/run_dynamic.cpp). Each control step:
 //   θ_m = measured θ (physics), θ_s = θ_m + n, n ~ N(0, noise_std²) per joint from
