@@ -43,7 +43,6 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
 
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
   Problem p = builder.initial_problem();
-  JointMat M;
   JointVec out, tau_g, noise = JointVec::Zero(nj), theta_seen;
   const JointVec zero = JointVec::Zero(nj);
   const StepKinematics& k = builder.kinematics();
@@ -72,7 +71,6 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
     kin.set_positions(theta);
     const Eigen::Vector3d x = kin.site_position(site);
     const Eigen::Matrix3d R = kin.site_rotation(site);
-    kin.inertia(M);
     servo.tracked = i > 0;
     servo.joint_error = (theta - sent_q).cwiseAbs().maxCoeff();
     servo.flange_error = (x - sent_x).norm();
@@ -88,7 +86,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
 
     const Eigen::AngleAxisd rot_err(R_desired * R.transpose());
     const double err_rot = rot_err.angle();
-    const double ke_true = 0.5 * out.dot(M * out);
+    kin.set_positions(theta);  // back from θ_s: ½θ̇ᵀM(θ)θ̇ at the measured θ, from body velocities
+    const double ke_true = kin.kinetic_energy(out);
     const double ke = sc.h_mode == HMode::mass ? ke_true : 0.5 * out.dot(H_fixed * out);
 
     theta_cmd += sc.dt * out;  // eq. 32, on the command
