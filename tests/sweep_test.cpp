@@ -13,6 +13,7 @@
 #include "ikb/core/error.hpp"
 #include "ikb/core/version.hpp"
 #include "ikb/runner/case_id.hpp"
+#include "ikb/runner/registry.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/shard.hpp"
 #include "ikb/runner/sweep.hpp"
@@ -240,6 +241,8 @@ TEST(Sweep, ShardSplitIsDeterministicAndBalanced) {
   // a qp-pdnn case costs less than a kdl-pinv one of the same length, a longer one more
   const ikb::Scenario sc = ikb::load_scenario(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
   EXPECT_LT(ikb::case_cost(sc, "qp-pdnn"), ikb::case_cost(sc, "kdl-pinv"));
+  // the weights are the registry entries' step_ns: every built-in solver has one
+  for (const ikb::SolverEntry* e : ikb::solver_catalog()) EXPECT_GT(e->step_ns, 0.0) << e->name;
 }
 
 TEST(Sweep, AFailingCaseIsRecordedAndRetriedOnlyOnRequest) {

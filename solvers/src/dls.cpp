@@ -30,7 +30,8 @@ const SolverEntry& dls_entry() {
        number_param("threshold", d.threshold, "", "σ_min of J below which J counts as near singular", 0)},
       [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<Dls>(DlsParams{ps.number("lambda"), ps.number("threshold")});
-      }};
+      },
+      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/850};
   return e;
 }
 

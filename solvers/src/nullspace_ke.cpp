@@ -38,7 +38,8 @@ const SolverEntry& nullspace_ke_entry() {
       {number_param("gain", d.gain, "", "null-space gain k", 0)},
       [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<NullspaceKe>(NullspaceParams{ps.number("gain")});
-      }};
+      },
+      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/2600};
   return e;
 }
 

@@ -30,7 +30,8 @@ const SolverEntry& pinv_entry() {
       {number_param("rank_tol", d.rank_tol, "", "singular values below rank_tol · σ_max are cut", 0, false, 1, true)},
       [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<Pinv>(PinvParams{ps.number("rank_tol")});
-      }};
+      },
+      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/2300};
   return e;
 }
 

@@ -281,7 +281,8 @@ const SolverEntry& qp_exact_entry() {
         p.kkt_tol = ps.number("kkt_tol");
         p.warm_start = ps.boolean("warm_start");
         return std::make_unique<QpExact>(p);
-      }};
+      },
+      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/550};
   return e;
 }
 

@@ -93,7 +93,8 @@ const SolverEntry& rtk_entry() {
       },
       [](const ParamSet& ps) {
         if (!(ps.number("fade") > ps.number("cut"))) throw ParamError("fade", "must be > cut");
-      }};
+      },
+      /*settle_calls=*/1, /*step_ns=*/1100};
   return e;
 }
 

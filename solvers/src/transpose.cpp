@@ -23,7 +23,8 @@ const SolverEntry& transpose_entry() {
       {number_param("alpha", d.alpha, "rad/(s·m)", "gain α of eq. 4", 0, true)},
       [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<JacobianTranspose>(TransposeParams{ps.number("alpha")});
-      }};
+      },
+      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/600};
   return e;
 }
 

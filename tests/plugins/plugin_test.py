@@ -9,6 +9,7 @@ plug-in and exit 2; a plug-in solver runs in `run` and `sweep` and takes `solver
 import argparse
 import csv
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -63,7 +64,11 @@ def refused(argv, words, what):
     expect(ok, "%s: exit 2, one line with %s (exit %d: %r)" % (what, words, r.returncode, r.stderr.strip()))
 
 
-refused(["list", "--plugin", args.wrong_version], [args.wrong_version, "interface version 2", "has 1"],
+# the host's interface version, from the header (the wrong-version plug-in declares it + 1)
+with open(os.path.join(args.source, "solvers/include/ikb/solvers/plugin.hpp"), encoding="utf-8") as f:
+    host = int(re.search(r"kPluginInterfaceVersion = (\d+);", f.read()).group(1))
+refused(["list", "--plugin", args.wrong_version],
+        [args.wrong_version, f"interface version {host + 1}", f"has {host}"],
         "another interface version")
 refused(["list", "--plugin", args.no_entry], [args.no_entry, "not an ikbench plug-in"], "no entry point")
 refused(["list", "--plugin", args.broken, "--plugin", args.broken], ["broken-bounds", "already defined"],

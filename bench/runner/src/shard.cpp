@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <map>
 #include <numeric>
 #include <system_error>
 
 #include "ikb/core/error.hpp"
+#include "ikb/runner/registry.hpp"
 #include "ikb/runner/step_builder.hpp"
 
 namespace ikb {
@@ -18,19 +18,9 @@ bool parse_size(const std::string& s, std::size_t& v) {
   return !s.empty() && res.ec == std::errc() && res.ptr == s.data() + s.size();
 }
 
-// ns per control step of each solver's full step (kinematics, Jacobian, eqs. 30 and 10, solve),
-// ikb_micro BM_FullControlStep on this project's reference machine.
-double solver_step_ns(const std::string& solver) {
-  static const std::map<std::string, double, std::less<>> ns{
-      {"qp-pdnn", 559},   {"qp-exact", 884},       {"dls", 1200},     {"pinv", 1841},
-      {"transpose", 517}, {"rtk", 1003},           {"nullspace-ke", 1967},
-      {"kdl-pinv", 11574}, {"kdl-wdls", 3882},     {"kdl-nso", 6237}};
-  const auto it = ns.find(solver);
-  return it == ns.end() ? ns.at("dls") : it->second;
-}
-
-constexpr double kLoopNs = 1000;     // the loop's own work per step: M(θ), the trace row, the metrics
-constexpr double kPhysicsNs = 2000;  // one mj_step with gravity compensation (dynamic mode)
+constexpr double kUnknownStepNs = 1000;  // a solver whose entry gives no step_ns (a plug-in's)
+constexpr double kLoopNs = 300;          // the loop's own work per step: the energy, the trace row, the metrics
+constexpr double kPhysicsNs = 2000;      // one mj_step with gravity compensation (dynamic mode)
 
 }  // namespace
 
@@ -46,7 +36,8 @@ Shard parse_shard(const std::string& text, const std::string& option) {
 
 double case_cost(const Scenario& sc, const std::string& solver) {
   const StepCounts n = step_counts(sc);
-  const double per_step = solver_step_ns(solver) + kLoopNs +
+  const double step_ns = solver_entry(solver).step_ns;
+  const double per_step = (step_ns > 0 ? step_ns : kUnknownStepNs) + kLoopNs +
                           (sc.mode == Mode::dynamic ? kPhysicsNs * sc.dynamic.substeps : 0.0);
   return static_cast<double>(n.total) * per_step;
 }

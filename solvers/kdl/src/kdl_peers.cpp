@@ -244,13 +244,13 @@ std::unique_ptr<Solver> make_peer(const ParamSet& ps, const SolverContext& ctx) 
 std::span<const SolverEntry* const> kdl_solvers() {
   static const SolverEntry pinv{
       "kdl-pinv", "Orocos KDL ChainIkSolverVel_pinv (own Jacobian; m = 3 also holds the orientation), clamped",
-      false, SolverKind::exact, false, "kdl", kdl_params(), make_peer<KdlPinv>};
+      false, SolverKind::exact, false, "kdl", kdl_params(), make_peer<KdlPinv>, nullptr, 1, /*step_ns=*/22900};
   static const SolverEntry wdls{
       "kdl-wdls", "Orocos KDL ChainIkSolverVel_wdls, lambda, task weights for m = 3, clamped",
-      false, SolverKind::damped, false, "kdl", kdl_params(), make_peer<KdlWdls>};
+      false, SolverKind::damped, false, "kdl", kdl_params(), make_peer<KdlWdls>, nullptr, 1, /*step_ns=*/5300};
   static const SolverEntry nso{
       "kdl-nso", "Orocos KDL ChainIkSolverVel_pinv_nso, null space towards mid-range (m = 3 also holds the orientation), clamped",
-      false, SolverKind::exact, false, "kdl", kdl_params(), make_peer<KdlNso>};
+      false, SolverKind::exact, false, "kdl", kdl_params(), make_peer<KdlNso>, nullptr, 1, /*step_ns=*/8200};
   static const std::array<const SolverEntry*, 3> list{&pinv, &wdls, &nso};
   return list;
 }

@@ -19,7 +19,7 @@ namespace ikb {
 
 // Bump whenever Solver, StepResult, SolverEntry, SolverContext, Problem, ParamSpec, ParamSet,
 // Status or PluginRegistry change layout or meaning: a plug-in is binary code against them.
-inline constexpr int kPluginInterfaceVersion = 1;
+inline constexpr int kPluginInterfaceVersion = 2;  // 2: SolverEntry::step_ns (0.2.1)
 
 // The sizes and alignments a plug-in and its host must agree on (catches a mismatch of compiler
 // flags, e.g. -march=native changing Eigen's alignment, that the version number cannot).

@@ -47,6 +47,11 @@ struct SolverEntry {
   // solve() calls on one unchanged problem before θ̇ is the solver's answer, for the contract's
   // task checks (1; more for a network that converges over control steps, as qp-pdnn).
   int settle_calls = 1;
+  // Expected CPU time of one full control step with this solver (kinematics, Jacobian, eqs. 30
+  // and 10, the solve), ns, on the reference machine of `ikb_micro --benchmark_filter=
+  // FullControlStep`: weights the split of a sweep into shards (`--shard`). 0 = unknown (the
+  // split assumes 1000).
+  double step_ns = 0;
 
   const std::string& section_name() const { return section.empty() ? name : section; }
 };

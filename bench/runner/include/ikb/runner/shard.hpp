@@ -23,8 +23,9 @@ inline constexpr std::size_t kMaxShards = 100000;
 Shard parse_shard(const std::string& text, const std::string& option = "--shard");
 
 // Expected cost of a case in nanoseconds of one core: control steps × (the solver's step cost +
-// the loop's own, physics substeps in dynamic mode). The per-solver weights are the full control
-// steps measured by ikb_micro (README, "Microbenchmarks"); an unlisted solver counts as dls.
+// the loop's own, physics substeps in dynamic mode). A solver's step cost is its entry's
+// `step_ns` (SolverEntry: the full control step measured by ikb_micro, README
+// "Microbenchmarks"); an entry without one (0, e.g. a plug-in's) counts 1000 ns.
 double case_cost(const Scenario& scenario, const std::string& solver);
 
 // shard[i] of case i (LPT as above).
