@@ -108,6 +108,17 @@ with tempfile.TemporaryDirectory() as tmp:
     rows = list(csv.DictReader(open(path))) if os.path.exists(path) else []
     expect(r.returncode == 0 and [x["solver"] for x in rows].count("broken-bounds") == 2,
            "sweep: the plug-in solver's cases run (exit %d: %s)" % (r.returncode, r.stderr.strip()[-300:]))
+    # the case ids carry the plug-in's bytes: the same .so resumes every case, a rebuilt one
+    # (other bytes, same name) reruns its own cases and keeps only dls's
+    r = ikbench("sweep", sweep, "--plugin", args.broken, "--jobs", "1", "--out", os.path.join(tmp, "sweep"))
+    expect("3 of 3 cases already in" in r.stderr, "sweep: the same plug-in resumes all 3 cases (%s)" % r.stderr.strip()[-200:])
+    rebuilt = os.path.join(tmp, "rebuilt", os.path.basename(args.broken))
+    os.makedirs(os.path.dirname(rebuilt))
+    with open(args.broken, "rb") as src, open(rebuilt, "wb") as dst:
+        dst.write(src.read() + b"\0rebuilt")  # trailing bytes: the ELF loads the same
+    r = ikbench("sweep", sweep, "--plugin", rebuilt, "--jobs", "1", "--out", os.path.join(tmp, "sweep"))
+    expect(r.returncode == 0 and "1 of 3 cases already in" in r.stderr,
+           "sweep: a rebuilt plug-in reruns its cases (%s)" % r.stderr.strip()[-200:])
 
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)

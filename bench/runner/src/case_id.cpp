@@ -13,6 +13,7 @@
 #include "ikb/core/error.hpp"
 #include "ikb/core/version.hpp"
 #include "ikb/runner/case_record.hpp"
+#include "ikb/runner/plugins.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/sim/model_cache.hpp"
 
@@ -129,6 +130,7 @@ std::string case_canonical_text(const Scenario& s, const std::string& solver) {
   line(out, "seed", std::to_string(s.seed));
   const SolverEntry& entry = solver_entry(solver);
   line(out, "solver", solver);
+  if (const std::string origin = plugin_origin(solver); !origin.empty()) line(out, "solver.plugin", origin);
   line(out, ("solver_params." + entry.section_name()).c_str(), s.params_for(entry).describe());
   return out;
 }

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <utility>
 
 #include "ikb/core/error.hpp"
 #include "ikb/core/version.hpp"
+#include "ikb/runner/case_id.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/solvers/plugin.hpp"
 
@@ -17,6 +19,11 @@ namespace {
 std::vector<std::string>& names() {
   static std::vector<std::string> n;
   return n;
+}
+
+std::map<std::string, std::string>& origins() {  // solver -> plugin_origin
+  static std::map<std::string, std::string> o;
+  return o;
 }
 
 struct Collector final : PluginRegistry {
@@ -89,13 +96,20 @@ void load_plugin(const std::string& path) {
       fail("solver '" + e.name + "': section '" + e.section + "' is another solver's name");
   }
   // Sections may be shared within the plug-in (as the KDL peers share "kdl").
+  const std::string origin = std::filesystem::path(path).filename().string() + " " + file_hash(path);
   for (const auto* e : c.entries) {
     add_solver(*e);
     names().push_back(e->name);
+    origins()[e->name] = origin;
   }
   lib.release();
 }
 
 const std::vector<std::string>& plugin_solver_names() { return names(); }
+
+std::string plugin_origin(const std::string& solver) {
+  const auto it = origins().find(solver);
+  return it == origins().end() ? std::string() : it->second;
+}
 
 }  // namespace ikb

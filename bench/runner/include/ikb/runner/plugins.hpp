@@ -17,4 +17,9 @@ void load_plugin(const std::string& path);
 // The solvers added by plug-ins, in load order.
 const std::vector<std::string>& plugin_solver_names();
 
+// Where a plug-in solver's code came from: "<file name> <hash of the .so's bytes>" ("" for a
+// built-in solver). Part of a sweep case's id, so that a rebuilt plug-in does not reuse the
+// case files of the old one.
+std::string plugin_origin(const std::string& solver);
+
 }  // namespace ikb
