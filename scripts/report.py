@@ -831,6 +831,10 @@ def main(argv):
                        "on" if manifest.get("video") else "off"))
     TAB(["role", "file"], [[k_, v_] for grp in ("scenarios", "sweeps")
                            for k_, v_ in sorted(manifest.get(grp, {}).items())])
+    plugins = manifest.get("plugin_solvers")
+    if isinstance(plugins, dict) and plugins:
+        P("Plug-in solvers (`--plugin`), with the file and the FNV-1a hash of its bytes:")
+        TAB(["solver", "plug-in"], [[k_, str(v_)] for k_, v_ in sorted(plugins.items())])
     tim = manifest.get("timings_s")
     if isinstance(tim, dict) and tim:
         TAB(["step", "wall time [s]"], [[str(k_), "%.2f" % v_ if isinstance(v_, (int, float))

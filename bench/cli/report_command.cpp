@@ -290,6 +290,12 @@ int report_command(const ReportOptions& o) {
     }
     m += "  },\n  \"jobs\": " + std::to_string(jobs) + ",\n";
     m += "  \"video\": " + std::string(o.video ? "true" : "false") + ",\n";
+    m += "  \"plugin_solvers\": {";  // name -> "<.so file name> <hash of its bytes>"
+    for (std::size_t i = 0; i < plugin_solver_names().size(); ++i) {
+      const std::string& name = plugin_solver_names()[i];
+      m += (i ? ", " : "") + json_string(name) + ": " + json_string(plugin_origin(name));
+    }
+    m += "},\n";
     m += "  \"ikbench_version\": " + json_string(ikb::kVersion) + "\n}\n";
     write_file_atomic(data / "manifest.json", m);
   }
