@@ -245,6 +245,26 @@ TEST(Sweep, ShardSplitIsDeterministicAndBalanced) {
   for (const ikb::SolverEntry* e : ikb::solver_catalog()) EXPECT_GT(e->step_ns, 0.0) << e->name;
 }
 
+// The report's way of adding the plug-ins to a sweep: the added cases are their own runs (a
+// copied case id made them reuse the first solver's result: a plug-in row with qp-pdnn's numbers).
+TEST(Sweep, AddedSolverCasesRunTheAddedSolver) {
+  const fs::path dir = temp_dir("added");
+  ikb::Sweep sw = ikb::load_sweep(sweep_file(dir, "  trajectory.k: [0.2, 0.6]\n  solver: [qp-pdnn]\n").string());
+  ikb::add_solver_cases(sw, {"dls"});
+  ASSERT_EQ(sw.cases.size(), 4u);
+  const ikb::Sweep direct = ikb::load_sweep(sweep_file(dir, "  trajectory.k: [0.2, 0.6]\n  solver: [dls]\n").string());
+  const auto rows = ikb::run_sweep(sw, 1, false), want = ikb::run_sweep(direct, 1, false);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(sw.cases[2 + i].solver, "dls");
+    EXPECT_EQ(sw.cases[2 + i].id, direct.cases[i].id);
+    EXPECT_NE(sw.cases[2 + i].id, sw.cases[i].id);
+    EXPECT_EQ(rows[2 + i].solver, "dls");
+    for (const char* key : {"mean_error_m", "max_error_m", "mean_kinetic_energy_true", "min_limit_margin_rad"})
+      EXPECT_EQ(rows[2 + i].metric(key), want[i].metric(key)) << key;  // not the wall-clock metrics
+    EXPECT_NE(rows[2 + i].metric("mean_error_m"), rows[i].metric("mean_error_m"));
+  }
+}
+
 TEST(Sweep, AFailingCaseIsRecordedAndRetriedOnlyOnRequest) {
   const fs::path dir = temp_dir("failed");
   std::ofstream(dir / "broken.urdf") << "<robot name='x'></robot>\n";

@@ -42,6 +42,7 @@
 #include "ikb/render/render.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/plugins.hpp"
+#include "ikb/runner/registry.hpp"
 #include "ikb/runner/publish.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/scenario.hpp"
@@ -137,23 +138,17 @@ int run_script(const std::string& script, const fs::path& data, const fs::path& 
   return -1;
 }
 
-// The plug-ins' solvers join the all-solver sweep (Figs. 10 and 13): each gets the cases of the
-// sweep's first solver, under its own name, checked like any case.
+// The plug-ins' solvers join every sweep that runs every built-in solver (the all-solver sweep of
+// Figs. 10 and 13, the per-robot sweeps): each gets the cases of the sweep's first solver, under
+// its own name, checked like any case (a plug-in that cannot drive a robot is a failed case).
 void add_plugin_solvers(Sweep& sw) {
-  const auto dim = static_cast<std::size_t>(std::find(sw.keys.begin(), sw.keys.end(), "solver") - sw.keys.begin());
-  if (dim == sw.keys.size() || sw.cases.empty()) return;
-  const std::string first = sw.cases.front().solver;
-  std::vector<SweepCase> added;
-  for (const auto& name : plugin_solver_names())
-    for (const auto& c : sw.cases) {
-      if (c.solver != first) continue;
-      SweepCase n = c;
-      n.solver = n.values[dim] = name;
-      n.scenario.solvers = {name};
-      n.scenario.validate();
-      added.push_back(std::move(n));
-    }
-  sw.cases.insert(sw.cases.end(), added.begin(), added.end());
+  const auto& plugins = plugin_solver_names();
+  for (const SolverEntry* e : solver_catalog()) {
+    const bool builtin = std::find(plugins.begin(), plugins.end(), e->name) == plugins.end();
+    if (builtin && std::none_of(sw.cases.begin(), sw.cases.end(), [&](const SweepCase& c) { return c.solver == e->name; }))
+      return;  // not an every-solver sweep
+  }
+  add_solver_cases(sw, plugins);
 }
 
 }  // namespace
@@ -199,7 +194,7 @@ int report_command(const ReportOptions& o) {
   std::vector<Sweep> sweeps;
   for (const auto& [name, file] : sweep_files) {
     sweeps.push_back(load_sweep(file));
-    if (name == "solvers") add_plugin_solvers(sweeps.back());
+    add_plugin_solvers(sweeps.back());
   }
   const std::vector<Scenario> reach = load_reach_scenarios(scenarios);
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader

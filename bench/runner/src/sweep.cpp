@@ -90,6 +90,24 @@ class Progress {
 
 }  // namespace
 
+void add_solver_cases(Sweep& sw, const std::vector<std::string>& solvers) {
+  const auto dim = static_cast<std::size_t>(std::find(sw.keys.begin(), sw.keys.end(), "solver") - sw.keys.begin());
+  if (dim == sw.keys.size() || sw.cases.empty()) return;
+  const std::string first = sw.cases.front().solver;
+  std::vector<SweepCase> added;
+  for (const auto& name : solvers)
+    for (const auto& c : sw.cases) {
+      if (c.solver != first) continue;
+      SweepCase n = c;
+      n.solver = n.values[dim] = name;
+      n.scenario.solvers = {name};
+      n.scenario.validate();
+      n.id = case_id(n.scenario, name);  // not the copied case's: that would reuse its result
+      added.push_back(std::move(n));
+    }
+  sw.cases.insert(sw.cases.end(), added.begin(), added.end());
+}
+
 Sweep load_sweep(const std::string& path) {
   const YAML::Node root = load_yaml_file(path, "sweep");
   Sweep sw;
