@@ -1,7 +1,7 @@
 // The trajectory catalog (bench/trajectories): every type's derivatives, period and allocations,
 // parameterised over trajectory_catalog() (a new type is tested without editing this file once
 // it builds from its defaults, or has an example below); then each type's own geometry and the
-// bad-parameter errors.
+// bad-parameter errors; then the orientation path any type can carry.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>  // cross
@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "ikb/contract/alloc_counter.hpp"
+#include "ikb/trajectories/orientation.hpp"
 #include "ikb/trajectories/trajectory.hpp"
 
 namespace ikb {
@@ -300,6 +301,102 @@ TEST(TrajectoryParams, BadWaypoints) {
     ADD_FAILURE() << "no ParamError without points";
   } catch (const ParamError& e) {
     EXPECT_EQ(e.key(), "points");
+    EXPECT_NE(std::string(e.what()).find("required"), std::string::npos) << e.what();
+  }
+}
+
+ParamSet orientation_example(const std::string& frame) {
+  ParamSet p(orientation_params());
+  p.set_values("axis", {0.3, -1.0, 0.4});
+  p.set_values("angle", {-1.2});
+  p.set_values("period", {5.0});
+  p.set_text("frame", frame);
+  return p;
+}
+
+// The rotation vector of R (log map), for finite differences of rotations.
+Vector3d rotation_vector(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+const Eigen::Matrix3d kStart =
+    (Eigen::AngleAxisd(0.7, Vector3d(1, 2, -0.5).normalized()) * Eigen::AngleAxisd(-1.9, Vector3d::UnitZ()))
+        .toRotationMatrix();
+
+// ω_d is the angular velocity of R_d: R_d(t + h) R_d(t − h)ᵀ = exp(2h [ω_d]×) + O(h³), in both
+// frames; ω̇_d is the central difference of ω_d.
+TEST(OrientationPath, OmegaMatchesTheFiniteDifferenceOfTheRotation) {
+  for (const std::string frame : {"world", "flange"}) {
+    SCOPED_TRACE(frame);
+    const auto path = make_orientation(orientation_example(frame));
+    const double h = 1e-5;
+    for (double t : {0.0, 0.4, 1.3, 2.5, 3.9, 4.99, 7.2}) {
+      Eigen::Matrix3d R, Rp, Rm;
+      Vector3d w, wd, wp, wm, unused;
+      path->at(t, kStart, R, w, wd);
+      path->at(t + h, kStart, Rp, wp, unused);
+      path->at(t - h, kStart, Rm, wm, unused);
+      if (t > 0) {
+        EXPECT_LT((rotation_vector(Rp * Rm.transpose()) / (2 * h) - w).norm(), 1e-8) << t;
+        EXPECT_LT(((wp - wm) / (2 * h) - wd).norm(), 1e-5) << t;
+      }
+      EXPECT_LT((R * R.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14) << t;
+      EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
+    }
+  }
+}
+
+// R_d = Rot(a, φ) R_start: φ = 0 at t = 0 (and before: the approach holds R_start), `angle` at
+// period/2 about the axis, back at period; frame: flange turns about R_start · axis.
+TEST(OrientationPath, TurnsByTheAngleAboutTheAxisAndBack) {
+  const Vector3d axis = Vector3d(0.3, -1.0, 0.4).normalized();
+  for (const std::string frame : {"world", "flange"}) {
+    SCOPED_TRACE(frame);
+    const auto path = make_orientation(orientation_example(frame));
+    const Vector3d a = frame == "world" ? axis : Vector3d(kStart * axis);
+    EXPECT_LT((path->world_axis(kStart) - a).norm(), 1e-15);
+    Eigen::Matrix3d R;
+    Vector3d w, wd;
+    for (double t : {-1.0, 0.0, 5.0}) {
+      path->at(t, kStart, R, w, wd);
+      EXPECT_LT((R - kStart).norm(), 1e-14) << t;
+      EXPECT_LT(w.norm(), 1e-14) << t;
+    }
+    path->at(-0.5, kStart, R, w, wd);
+    EXPECT_EQ(wd.norm(), 0.0);  // the approach: at rest
+    path->at(2.5, kStart, R, w, wd);
+    const Eigen::AngleAxisd turn(R * kStart.transpose());
+    EXPECT_NEAR(turn.angle(), 1.2, 1e-12);
+    EXPECT_LT((turn.axis() + a).norm(), 1e-12);  // angle −1.2 about a = 1.2 about −a
+    EXPECT_LT(w.norm(), 1e-12);                  // at rest at the far end
+  }
+}
+
+TEST(OrientationPath, AtAllocatesNothing) {
+  const auto path = make_orientation(orientation_example("flange"));
+  Eigen::Matrix3d R;
+  Vector3d w, wd;
+  contract::alloc_counter_start();
+  for (int i = 0; i < 100; ++i) path->at(0.01 * i, kStart, R, w, wd);
+  EXPECT_EQ(contract::alloc_counter_stop(), 0u);
+}
+
+TEST(OrientationPath, BadParametersNameTheKey) {
+  ParamSet zero = orientation_example("world");
+  zero.set_values("axis", {0, 0, 0});
+  try {
+    make_orientation(zero);
+    ADD_FAILURE() << "no ParamError for a zero axis";
+  } catch (const ParamError& e) {
+    EXPECT_EQ(e.key(), "axis");
+  }
+  ParamSet none(orientation_params());  // axis and angle are required
+  try {
+    make_orientation(none);
+    ADD_FAILURE() << "no ParamError without axis";
+  } catch (const ParamError& e) {
+    EXPECT_EQ(e.key(), "axis");
     EXPECT_NE(std::string(e.what()).find("required"), std::string::npos) << e.what();
   }
 }

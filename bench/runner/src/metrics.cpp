@@ -298,6 +298,13 @@ std::vector<MetricEntry> make_table() {
       {"peak_joint_acceleration", "rad/s^2",
        "peak ‖θ̈‖₂ over [0, T], θ̈ = (θ̇ᵢ − θ̇ᵢ₋₁)/Δt between consecutive rows of [0, T] (smoothness)", K::real,
        false, G::none, "", 1, "", with_context<PeakJointAcceleration>()},
+      {"mean_rotation_error_rad", "rad",
+       "mean over [0, T] of the angle between the flange's orientation and the desired one (pose task: the held "
+       "start orientation or the trajectory's orientation path R_d(t); position task: the start orientation, "
+       "not tracked)",
+       K::real, false, G::none, "", 1, "", with<MeanOverMain>(+[](const StepSample& s) { return s.err_rot; })},
+      {"max_rotation_error_rad", "rad", "peak over [0, T] of that angle (see mean_rotation_error_rad)", K::real,
+       false, G::none, "", 1, "", with<MaxOverMain>(+[](const StepSample& s) { return s.err_rot; })},
       {"mean_error_reachable_m", "m",
        "Δr over the rows of [0, T] whose r_d is within the stretched reach R of the shoulder (see max_beyond_reach_m)",
        K::real, false, G::none, "", 1, "", with_context<OverReach>(true, OverReach::mean_error)},

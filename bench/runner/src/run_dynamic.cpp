@@ -59,7 +59,6 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
 
   physics.reset_state(sc.initial_posture);
   kin.set_positions(sc.initial_posture);
-  const Eigen::Matrix3d R_desired = kin.site_rotation(site);  // pose task: hold the start orientation
 
   ServoSample servo;
   Divergence divergence;
@@ -86,7 +85,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
 
     if (!rec.solve(*solver, p, out, t)) break;  // diverged: nothing non-finite reaches the trace
 
-    const Eigen::AngleAxisd rot_err(R_desired * R.transpose());
+    const Eigen::AngleAxisd rot_err(k.Rd * R.transpose());  // the held orientation, or R_d(t)
     const double err_rot = rot_err.angle();
     const JointMat& H_ke = sc.h_mode == HMode::mass ? M : H_fixed;
 

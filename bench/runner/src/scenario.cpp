@@ -59,25 +59,36 @@ void read_solver_params(YamlFields* f, const std::string& file, Scenario& s) {
   if (f) f->finish();
 }
 
-// `trajectory:`: `type` (default figure_eight) and that type's declared keys.
-void read_trajectory(YamlFields& f, const std::string& file, Scenario& s) {
-  YAML::Node node;
+// `trajectory:`: `type` (default figure_eight), that type's declared keys and the optional
+// `orientation:` block any type can carry. Returns the block's node (meaningful only if
+// s.orientation was set).
+YAML::Node read_trajectory(YamlFields& f, const std::string& file, Scenario& s) {
+  YAML::Node node, orientation;
   if (f.has("trajectory")) {
     node = f.child("trajectory");
     YamlFields t(node, file, "trajectory.");
     std::vector<std::string> types;
     for (const auto* e : trajectory_catalog()) types.push_back(e->type);
     t.string("type", s.trajectory_type, types);
+    if (t.has("orientation")) orientation = t.child("orientation");
     const TrajectoryEntry& entry = *find_trajectory(s.trajectory_type);
-    s.trajectory_params = read_params(t, entry.params, {"type"});
+    s.trajectory_params = read_params(t, entry.params, {"type", "orientation"});
     s.trajectory = with_param_errors(t, node, [&] {
       return std::shared_ptr<const Trajectory>(make_trajectory(entry, s.trajectory_params));
     });
+    if (t.has("orientation")) {
+      YamlFields o(orientation, file, "trajectory.orientation.");
+      s.orientation_params = read_params(o, orientation_params());
+      s.orientation = with_param_errors(o, orientation, [&] {
+        return std::shared_ptr<const OrientationPath>(make_orientation(s.orientation_params));
+      });
+    }
   } else {
     const TrajectoryEntry& entry = *find_trajectory(s.trajectory_type);
     s.trajectory_params = ParamSet(entry.params);
     s.trajectory = make_trajectory(entry, s.trajectory_params);
   }
+  return orientation;
 }
 
 }  // namespace
@@ -311,7 +322,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     a.number("duration", s.approach_duration, non_negative, "a finite number >= 0 (s)");
     a.finish();
   }
-  read_trajectory(f, path, s);
+  const YAML::Node orientation = read_trajectory(f, path, s);
   f.number("tracking_gain", s.tracking_gain, non_negative, "a finite number >= 0 (1/s)");
   f.number("mu_p", s.mu_p, positive, "a finite number > 0 (1/s)");
   if (f.has("H") && f.child("H").IsScalar()) {
@@ -328,6 +339,9 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   std::string task = "position";
   f.string("task", task, {"position", "pose"});
   s.task = task == "pose" ? Task::pose : Task::position;
+  if (s.orientation && s.task != Task::pose)
+    f.fail(orientation, "trajectory.orientation",
+           "an orientation path needs task: pose (the position task does not track orientation), got task: " + task);
   std::string level = "velocity";
   f.string("level", level, {"velocity", "acceleration"});
   s.level = level == "acceleration" ? Level::acceleration : Level::velocity;

@@ -61,6 +61,9 @@ StepBuilder::StepBuilder(const Scenario& sc, const RobotModel& model, RobotData&
   initial_.dt = sc.dt;
   initial_.q_lower = model.limits().lower;
   initial_.q_upper = model.limits().upper;
+  kin_.Rd = R_hold_;
+  kin_.wd.setZero();
+  kin_.wdd.setZero();
 }
 
 void StepBuilder::build(double t, const JointVec& theta, const JointVec& qdot, Problem& p) {
@@ -80,19 +83,27 @@ void StepBuilder::build(double t, const JointVec& theta, const JointVec& qdot, P
   if (mass_) data_.inertia(p.H);  // true kinetic energy ½θ̇ᵀM(θ)θ̇
 
   path_.at(t, k.rd, k.vd, k.ad);
-  const Eigen::AngleAxisd rot_err(R_hold_ * k.R.transpose());
+  const Eigen::Matrix3d* orientation = sc_.orientation ? &k.Rd : &R_hold_;
+  if (sc_.orientation) sc_.orientation->at(t, R_hold_, k.Rd, k.wd, k.wdd);  // R_d(t), ω_d, ω̇_d
+  const Eigen::AngleAxisd rot_err(*orientation * k.R.transpose());
   const Eigen::Vector3d e_rot = rot_err.angle() * rot_err.axis();  // rotation vector, world
   k.rot_error = rot_err.angle();
 
+  // Without an orientation path ω_d = ω̇_d = 0 and those terms are left out (the same floating-
+  // point operations as before the path existed: bit-identical runs).
   if (!accel_) {
     p.rdot.head<3>() = k.vd + sc_.tracking_gain * (k.rd - k.r);  // eq. 30
-    if (pose_) p.rdot.tail<3>() = sc_.tracking_gain * e_rot;
+    if (pose_ && sc_.orientation) p.rdot.tail<3>() = k.wd + sc_.tracking_gain * e_rot;
+    else if (pose_) p.rdot.tail<3>() = sc_.tracking_gain * e_rot;
     velocity_bounds(theta, model_.limits(), sc_.mu_p, p.lower, p.upper);  // eq. 10
   } else {
     const AccelerationSettings& a = sc_.acceleration;
     // r̈_α = r̈ − J̇θ̇ (eq. 21) with PD tracking r̈ = r̈_d + kd(ṙ_d − ṙ) + kp(r_d − r)
     p.rdot.head<3>() = k.ad + a.kd * (k.vd - Jp_ * qdot) + a.kp * (k.rd - k.r) - bias_lin;
-    if (pose_) p.rdot.tail<3>() = -a.kd * (Jr_ * qdot) + a.kp * e_rot - bias_ang;
+    if (pose_ && sc_.orientation)
+      p.rdot.tail<3>() = k.wdd + a.kd * (k.wd - Jr_ * qdot) + a.kp * e_rot - bias_ang;
+    else if (pose_)
+      p.rdot.tail<3>() = -a.kd * (Jr_ * qdot) + a.kp * e_rot - bias_ang;
     acceleration_bounds(theta, qdot, model_.limits(), a.limit, a.mu_p, a.eta_p, a.mu_v, p.lower,
                         p.upper);  // eq. 26
   }

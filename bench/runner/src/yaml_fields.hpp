@@ -20,9 +20,12 @@ class YamlFields {
   // `prefix` is the dotted path of this mapping inside the file ("" at the top, "trajectory.").
   YamlFields(const YAML::Node& node, std::string file, std::string prefix)
       : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
-    if (!node_.IsMap())
-      fail(node_, prefix_.empty() ? "(document)" : prefix_.substr(0, prefix_.size() - 1),
-           "must be a mapping of keys to values");
+    if (!node_.IsMap()) {  // named by the prefix itself ("trajectory.orientation"), not prefix + key
+      std::string where = file_;
+      if (node_.Mark().line >= 0) where += ":" + std::to_string(node_.Mark().line + 1);
+      throw InputError(where + ": " + (prefix_.empty() ? "(document)" : prefix_.substr(0, prefix_.size() - 1)) +
+                       ": must be a mapping of keys to values");
+    }
   }
 
   bool has(const std::string& key) {

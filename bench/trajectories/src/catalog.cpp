@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 
+#include "ikb/trajectories/orientation.hpp"
 #include "ikb/trajectories/trajectory.hpp"
 
 #define IKB_TRAJECTORY_TYPES(X) \
@@ -63,15 +64,27 @@ std::string trajectory_docs() {
       "The desired path r_d(t) of the flange is the scenario's `trajectory:` section. `type` is one "
       "of " + trajectory_types() + "; the other keys are the type's, below. A key left out takes its "
       "default; a key with no default is required. Time t starts at 0 after the approach phase.\n";
-  for (const TrajectoryEntry* e : trajectory_catalog()) {
-    out += "\n## " + e->type + "\n\n" + e->description + "\n\n";
+  const auto key_table = [&](const std::vector<ParamSpec>& params) {
     out += "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
-    for (const ParamSpec& s : e->params) {
+    for (const ParamSpec& s : params) {
       const std::string def = s.default_text();
       out += "| `" + s.key + "` | " + s.unit + " | " + (def.empty() ? "required" : def) + " | " +
              table_cell(s.allowed()) + " | " + table_cell(s.description) + " |\n";
     }
+  };
+  for (const TrajectoryEntry* e : trajectory_catalog()) {
+    out += "\n## " + e->type + "\n\n" + e->description + "\n\n";
+    key_table(e->params);
   }
+  out +=
+      "\n## orientation (any type)\n\n"
+      "`trajectory.orientation:` adds an orientation path to any type; it needs `task: pose`, which "
+      "then tracks it (without it the pose task holds the start orientation). R_d(t) = Rot(a, φ(t)) · "
+      "R_start with φ(t) = angle · (1 − cos(2πt/period))/2 (at rest at 0, `angle` at period/2, back "
+      "at period), a the unit `axis` in the world or in the flange's start frame; ω_d = φ̇ a and "
+      "ω̇_d = φ̈ a are fed forward (velocity level: ω_d + g·e_rot; acceleration level: ω̇_d + "
+      "kd(ω_d − ω) + kp·e_rot). R_d = R_start during the approach.\n\n";
+  key_table(orientation_params());
   return out;
 }
 

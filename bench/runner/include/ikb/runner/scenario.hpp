@@ -14,6 +14,7 @@
 #include "ikb/core/param_spec.hpp"
 #include "ikb/core/types.hpp"
 #include "ikb/solvers/solver_entry.hpp"
+#include "ikb/trajectories/orientation.hpp"
 #include "ikb/trajectories/trajectory.hpp"
 
 namespace ikb {
@@ -61,6 +62,10 @@ struct Scenario {
   std::string trajectory_type = "figure_eight";  // `trajectory.type`, an entry of trajectory_catalog()
   ParamSet trajectory_params;    // its keys, defaults filled in
   std::shared_ptr<const Trajectory> trajectory;  // built from them (shared by copies)
+  // `trajectory.orientation:` (pose task only): the orientation path R_d(t) the pose task tracks;
+  // null = hold the start orientation. Its keys, defaults filled in (empty without the block).
+  std::shared_ptr<const OrientationPath> orientation;
+  ParamSet orientation_params;
   double tracking_gain = 0.2;    // g of eq. 30, 1/s
   double mu_p = 25.0;            // μp of eq. 10, 1/s
   JointVec H_diagonal;           // eq. 5: the paper's (1, 1, 1, 1, 0.1, 0.1, 0.1) for n = 7, else 1

@@ -4,10 +4,12 @@
 // time exactly what the runner does.
 //
 // At the velocity level (eqs. 5, 6, 9):  ṙ = ṙ_d + g (r_d − r)  (eq. 30; pose task: the
-// orientation rows g·e_rot, e_rot the rotation vector from the flange to the held orientation),
+// orientation rows g·e_rot, e_rot the rotation vector from the flange to the held orientation;
+// with the trajectory's orientation path, ω_d + g·e_rot, e_rot towards R_d(t)),
 // ξ± of eq. 10, H the scenario's diagonal or M(θ) (`H: mass`).
 // At the acceleration level (eqs. 20-26): r̈_α = r̈_d + kd(ṙ_d − Jθ̇) + kp(r_d − r) − J̇θ̇ (eq. 21
-// with PD tracking), ξ± of eq. 26, H = I (eq. 20 minimises ½θ̈ᵀθ̈).
+// with PD tracking; pose task: ω̇_d + kd(ω_d − J_ω θ̇) + kp e_rot − J̇_ω θ̇), ξ± of eq. 26, H = I
+// (eq. 20 minimises ½θ̈ᵀθ̈).
 // Desired point: a constant-velocity approach from the flange's start to r_d(0) over the
 // approach phase (t < 0), then the scenario's trajectory. Nothing here allocates per step.
 #include <Eigen/Core>
@@ -42,7 +44,9 @@ StepCounts step_counts(const Scenario& sc);
 struct StepKinematics {
   Eigen::Vector3d r, rd, vd, ad;  // flange position and the desired point at t
   Eigen::Matrix3d R;              // flange orientation
-  double rot_error = 0;           // angle between R and the held orientation, rad
+  Eigen::Matrix3d Rd;             // desired orientation: the held one, or the orientation path's R_d(t)
+  Eigen::Vector3d wd, wdd;        // ω_d, ω̇_d (zero without an orientation path)
+  double rot_error = 0;           // angle between R and Rd, rad
 };
 
 class StepBuilder {
