@@ -1,9 +1,13 @@
 // Singular paths (issue 9): the arm's reach (sim/arm_reach.hpp), the scenarios/<robot>/reach.yaml
-// and elbow.yaml lines built on it, and every solver driven 5 cm beyond the reach and back.
+// and elbow.yaml lines built on it, every solver driven 5 cm beyond the reach and back, and the
+// wrist.yaml orientation paths through each arm's wrist alignment.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <cmath>
+#include <iostream>
+#include <numbers>
 #include <random>
 
 #include "ikb/runner/registry.hpp"
@@ -134,6 +138,103 @@ TEST_P(EverySolverOnReach, NoNanBoundsHeldErrorAtLeastTheOvershoot) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, EverySolverOnReach, ::testing::Values("kuka_lwr", "ur5e", "franka_panda"));
+
+// wrist.yaml: the wrist joint whose value aligns two wrist axes (0-based) and that value: KUKA θ6
+// = 0 (joints 5 and 7 coincide), Panda θ6 = π (joints 5 and 7 parallel, 0.088 m apart), UR5e θ5 =
+// 0 (joints 4 and 6 coincide).
+int wrist_joint(const std::string& robot) { return robot == "ur5e" ? 4 : 5; }
+double wrist_aligned(const std::string& robot) { return robot == "franka_panda" ? std::numbers::pi : 0.0; }
+
+Scenario wrist_scenario(const std::string& robot) {
+  return load_scenario(IKB_SOURCE_DIR "/scenarios/" + robot + "/wrist.yaml");
+}
+
+// Each wrist.yaml is what its header says: the pose task, the flange held in place, and the exact
+// QP's solution (qp-exact) crosses the wrist alignment twice (out and back) while tracking the
+// orientation path. Prints the smallest singular value of the 6 × n Jacobian along the run: on the
+// 6-joint UR5e it goes to 0 (a true singularity); the 7-joint arms keep rank 6 through their
+// redundancy (σ_min small, not 0).
+TEST(WristScenario, TheExactSolutionCrossesTheWristAlignment) {
+  for (const auto& robot : kRobots) {
+    SCOPED_TRACE(robot);
+    const Scenario sc = wrist_scenario(robot);
+    ASSERT_EQ(sc.task, Task::pose);
+    ASSERT_TRUE(sc.orientation);
+    EXPECT_EQ(sc.solvers.size(), solver_catalog().size());
+    const auto model = shared_model(sc.model);
+    RobotData data(*model);
+    const int ee = model->site_id(sc.site), w = wrist_joint(robot);
+    data.set_positions(sc.initial_posture);
+    EXPECT_LT((data.site_position(ee) - vec3(sc.trajectory_params, "from")).norm(), 1e-5);  // from: the flange, to 1e-5 m
+    EXPECT_EQ(vec3(sc.trajectory_params, "from"), vec3(sc.trajectory_params, "to"));
+    const RunResult r = run_kinematic(sc, *model, "qp-exact");
+    ASSERT_EQ(r.summary.metric("completed_s"), sc.duration);
+    int crossings = 0;
+    double closest = INFINITY, sigma_min = INFINITY, sigma_start = NAN, at = NAN;
+    PositionJacobian Jp, Jr;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, model->dof());
+    for (std::size_t i = 0; i < r.trace.size(); ++i) {
+      const double off = r.trace[i].q(w) - wrist_aligned(robot);
+      if (i > 0 && off * (r.trace[i - 1].q(w) - wrist_aligned(robot)) <= 0) ++crossings;
+      closest = std::min(closest, std::abs(off));
+      data.set_positions(r.trace[i].q);
+      data.site_jacobian(ee, Jp, Jr);
+      J << Jp, Jr;
+      const double s = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+      if (i == 0) sigma_start = s;
+      if (s < sigma_min) sigma_min = s, at = r.trace[i].t;
+    }
+    std::cout << robot << " wrist: joint " << w + 1 << " crosses " << wrist_aligned(robot) << " " << crossings
+              << " times (closest " << closest << " rad); sigma_min of J: " << sigma_start << " at t = 0, "
+              << sigma_min << " at t = " << at << " s; qp-exact max rotation error "
+              << r.summary.metric("max_rotation_error_rad") << " rad\n";
+    EXPECT_EQ(crossings, 2);
+    EXPECT_LT(closest, 2e-4);  // one step's motion of the joint
+    EXPECT_LT(sigma_min, 0.5 * sigma_start);
+    if (robot == "ur5e") EXPECT_LT(sigma_min, 1e-3);
+    EXPECT_LT(r.summary.metric("max_rotation_error_rad"), robot == "ur5e" ? 0.02 : 1e-3);
+  }
+}
+
+// The pose task tracks the orientation path (ω_d fed forward, g·e_rot for the rest): on the LWR
+// qp-exact and dls stay within 0.5 mrad of R_d(t), which turns 1 rad away and back, and within
+// 0.05 mm of the held point.
+TEST(WristScenario, PoseTaskTracksTheOrientationPath) {
+  const Scenario sc = wrist_scenario("kuka_lwr");
+  const auto model = shared_model(sc.model);
+  for (const std::string name : {"qp-exact", "dls"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_kinematic(sc, *model, name, {}, TraceMode::none);
+    EXPECT_LT(r.summary.metric("max_rotation_error_rad"), 5e-4);
+    EXPECT_GT(r.summary.metric("max_rotation_error_rad"), 0);
+    EXPECT_LT(r.summary.metric("max_error_m"), 5e-5);
+  }
+}
+
+class EverySolverOnWrist : public ::testing::TestWithParam<std::string> {};
+
+// Through the wrist alignment: no NaN and no divergence for any solver, the bounded ones within
+// ξ± (no position or velocity limit crossed); the unbounded ones are whatever they do.
+TEST_P(EverySolverOnWrist, NoNanBoundedSolversStayWithinTheirBounds) {
+  const Scenario sc = wrist_scenario(GetParam());
+  const auto model = shared_model(sc.model);
+  for (const auto& name : sc.solvers) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_kinematic(sc, *model, name);
+    EXPECT_NE(r.summary.status, "diverged") << r.summary.diverged_reason;
+    ASSERT_EQ(r.summary.metric("completed_s"), sc.duration);
+    for (const auto& row : r.trace)
+      ASSERT_TRUE(row.q.allFinite() && row.dq.allFinite() && std::isfinite(row.err_rot)) << row.t;
+    EXPECT_TRUE(std::isfinite(r.summary.metric("max_rotation_error_rad")));
+    if (solver_entry(name).takes_bounds) {
+      EXPECT_EQ(r.summary.metric("position_limit_violations"), 0);
+      EXPECT_EQ(r.summary.metric("velocity_limit_violations"), 0);
+      EXPECT_LE(r.summary.metric("peak_joint_speed_ratio"), 1 + 1e-9);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, EverySolverOnWrist, ::testing::Values("kuka_iiwa14", "ur5e"));
 
 }  // namespace
 }  // namespace ikb
