@@ -209,6 +209,12 @@ TEST(WristScenario, PoseTaskTracksTheOrientationPath) {
     EXPECT_GT(r.summary.metric("max_rotation_error_rad"), 0);
     EXPECT_LT(r.summary.metric("max_error_m"), 5e-5);
   }
+  // At the acceleration level (kp = 100, kd = 20) ω̇_d is fed forward too: without it the lag
+  // would be about max|φ̈|/kp = 3e-3 rad; qp-exact stays within 1e-4 rad (3.1e-5 measured).
+  const Scenario accel = load_scenario_with(IKB_SOURCE_DIR "/scenarios/kuka_lwr/wrist.yaml",
+                                            {{"level", "acceleration"}, {"solver", "qp-exact"}});
+  const RunResult r = run_kinematic(accel, *model, "qp-exact", {}, TraceMode::none);
+  EXPECT_LT(r.summary.metric("max_rotation_error_rad"), 1e-4);
 }
 
 class EverySolverOnWrist : public ::testing::TestWithParam<std::string> {};
