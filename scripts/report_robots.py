@@ -1,8 +1,8 @@
 """The report's robot sections (called by report.py): "Every solver on every robot" (the
 figure-eight of scenarios/<robot>/figure8.yaml) and "Robust to singularities?" (scenarios/<robot>/
-reach.yaml: 5 cm beyond the stretched reach and back), from the sweeps `ikbench report` wrote to
-DATA/robot_<robot>/, DATA/solvers/ (the LWR) and DATA/reach_<robot>/, and the reach traces in
-DATA/reach/<robot>/<solver>/trace.csv."""
+reach.yaml: 5 cm beyond the stretched reach and back; wrist.yaml: through the wrist alignment), from
+the sweeps `ikbench report` wrote to DATA/robot_<robot>/, DATA/solvers/ (the LWR),
+DATA/reach_<robot>/ and DATA/wrist_<robot>/, and the traces in DATA/<path>/<robot>/<solver>/."""
 import math
 import os
 
@@ -14,6 +14,18 @@ REF = "pinv"                       # the unbounded pseudo-inverse the paper's cl
 CANDIDATES = ["qp-exact", "qp-pdnn", "dls"]
 ROBUST_FACTOR = 0.5                # "more robust": peak |θ̇ᵢ|/θ̇maxᵢ ≤ this × pinv's, on every robot
 TRACE_SOLVERS = ["pinv", "dls", "qp-exact", "qp-pdnn"]
+NOT_OK_TIMES = ["time_degraded_s", "time_max_iter_s", "time_infeasible_s", "time_diverged_s"]
+# The singular paths (scenarios/<robot>/<path>.yaml, sweeps DATA/<path>_<robot>/, traces
+# DATA/<path>/<robot>/): a title and the path's error columns (header, metric, scale, format).
+SINGULAR_PATHS = {
+    "reach": ("reach: 5 cm beyond the stretched reach and back",
+              [("Δr reachable [mm]", "mean_error_reachable_m", 1e3, "%.2f"),
+               ("Δr unreachable [mm]", "mean_error_unreachable_m", 1e3, "%.2f")]),
+    "wrist": ("wrist: through the wrist alignment and back (pose task)",
+              [("Δr [mm]", "mean_error_m", 1e3, "%.3f"),
+               ("rotation error mean [mrad]", "mean_rotation_error_rad", 1e3, "%.3f"),
+               ("max [mrad]", "max_rotation_error_rad", 1e3, "%.3f")]),
+}
 
 
 def _rows(sweep, timing, solver_filter=None):
@@ -93,48 +105,75 @@ def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
 
     H(2, "Robust to singularities?")
     P("The paper's title claim: the QP \"is more robust to singularities\" than pseudo-inverse "
-      "methods. `scenarios/<robot>/reach.yaml` drives the flange along a ray from the shoulder to "
-      "5 cm beyond the arm's stretched reach R and back (8 s; R from the kinematics: the largest "
-      "shoulder-to-flange distance within the joint ranges, shoulder = joint 2's anchor at θ = 0). "
-      "Per solver and robot: peak max θ̇ᵢ/θ̇maxᵢ (absolute values) (1 = at a velocity limit), peak ‖θ̈‖, Δr while the "
-      "target is reachable and while it is not (no solver can do better outside than the "
-      "overshoot, ≤ 5 cm), rows beyond a velocity limit.")
-    reach = {}
-    table = []
-    for robot, name in ROBOTS:
-        sw = Sweep(os.path.join(D, "reach_" + robot, "sweep.csv"))
-        rows = _rows(sw, load_timing(os.path.join(D, "reach_" + robot, "sweep_timing.csv")))
-        reach[robot] = {sn: (sw.get(r, "peak_joint_speed_ratio", float),
-                             sw.get(r, "peak_joint_acceleration", float),
-                             sw.get(r, "mean_error_reachable_m", float),
-                             sw.get(r, "mean_error_unreachable_m", float),
-                             sw.get(r, "velocity_limit_violations", int), sw.get(r, "status"))
-                        for sn, (r, _) in rows.items()}
-        for sn, v in reach[robot].items():
-            table.append([name, sn, "%.2f" % v[0], "%.3g" % v[1], "%.2f" % (v[2] * 1e3),
-                          "%.2f" % (v[3] * 1e3), "%d" % v[4], v[5]])
-    TAB(["robot", "solver", "peak max θ̇ᵢ/θ̇maxᵢ", "peak ‖θ̈‖ [rad/s²]", "Δr reachable [mm]",
-         "Δr unreachable [mm]", "vel viol rows", "status"], table)
+      "methods, on two singular paths per robot. `scenarios/<robot>/reach.yaml` drives the flange along "
+      "a ray from the shoulder to 5 cm beyond the arm's stretched reach R and back (8 s; R from the "
+      "kinematics: the largest shoulder-to-flange distance within the joint ranges, shoulder = joint 2's "
+      "anchor at θ = 0). `scenarios/<robot>/wrist.yaml` (pose task) holds the flange in place and turns "
+      "it about the wrist joint's axis and back (8 s), so the exact solution crosses the wrist alignment "
+      "twice: KUKA θ6 = 0 and UR5e θ5 = 0 (two wrist axes on one line), Panda θ6 = π (joints 5 and 7 "
+      "parallel, 0.088 m apart). On the 6-joint UR5e that is a true singularity (the 6×6 Jacobian "
+      "loses rank); the 7-joint arms keep rank 6 through their redundancy, near-singular only "
+      "(`tests/singular_paths_test.cpp` prints σ_min of the Jacobian along qp-exact's run). Per solver and robot: peak max θ̇ᵢ/θ̇maxᵢ (absolute values) (1 = at a "
+      "velocity limit), peak ‖θ̈‖, rows beyond a velocity limit, time with a status other than ok, and "
+      "the tracking error: on reach Δr while the target is reachable and while it is not (no solver can "
+      "do better outside than the overshoot, ≤ 5 cm); on wrist Δr and the rotation error.")
+    singular = {}
+    for path, (title, cols) in SINGULAR_PATHS.items():
+        H(3, title)
+        singular[path] = {}
+        table = []
+        for robot, name in ROBOTS:
+            sw = Sweep(os.path.join(D, path + "_" + robot, "sweep.csv"))
+            rows = _rows(sw, load_timing(os.path.join(D, path + "_" + robot, "sweep_timing.csv")))
+            singular[path][robot] = {sn: sw.get(r, "peak_joint_speed_ratio", float) for sn, (r, _) in rows.items()}
+            for sn, (r, _) in rows.items():
+                not_ok = sum(sw.get(r, k, float) for k in NOT_OK_TIMES)
+                table.append([name, sn, "%.2f" % sw.get(r, "peak_joint_speed_ratio", float),
+                              "%.3g" % sw.get(r, "peak_joint_acceleration", float)] +
+                             [fmt % (sw.get(r, key, float) * scale) for _, key, scale, fmt in cols] +
+                             ["%d" % sw.get(r, "velocity_limit_violations", int), "%.3f" % not_ok,
+                              sw.get(r, "status")])
+        TAB(["robot", "solver", "peak max θ̇ᵢ/θ̇maxᵢ", "peak ‖θ̈‖ [rad/s²]"] + [c[0] for c in cols] +
+            ["vel viol rows", "not ok [s]", "status"], table)
+    P("**Verdict per path** (rule: a solver is more robust to a path's singularity than `pinv` if its "
+      "peak max θ̇ᵢ/θ̇maxᵢ there is ≤ %g × pinv's on every robot; the ratios per robot, the robots "
+      "where the rule holds, and the same rule over only the robots on which pinv exceeds a velocity "
+      "limit, peak max θ̇ᵢ/θ̇maxᵢ > 1: where pinv stays within its limits the path does not test the "
+      "claim):" % ROBUST_FACTOR)
     verdicts = []
-    for c in CANDIDATES:
-        ratios = [(name, reach[r][c][0] / reach[r][REF][0]) for r, name in ROBOTS
-                  if c in reach[r] and REF in reach[r] and reach[r][REF][0] > 0]
-        yes = bool(ratios) and all(x <= ROBUST_FACTOR for _, x in ratios)
-        verdicts.append([c, ", ".join("%s %.3g" % (n, x) for n, x in ratios),
-                         "**yes**" if yes else "**no**"])
-    P("**Verdict** (rule: a solver is more robust to the stretched-arm singularity than `pinv` if "
-      "its peak max θ̇ᵢ/θ̇maxᵢ on reach is ≤ %g × pinv's on every robot; the ratios per robot):"
-      % ROBUST_FACTOR)
-    TAB(["solver", "peak speed ratio / pinv's, per robot", "more robust than pinv?"], verdicts)
+    for path in SINGULAR_PATHS:
+        stressed = [name for r, name in ROBOTS if singular[path][r].get(REF, 0) > 1]
+        for c in CANDIDATES:
+            ratios = [(name, singular[path][r][c] / singular[path][r][REF]) for r, name in ROBOTS
+                      if c in singular[path][r] and REF in singular[path][r] and singular[path][r][REF] > 0]
+            yes = bool(ratios) and all(x <= ROBUST_FACTOR for _, x in ratios)
+            where = [x <= ROBUST_FACTOR for n, x in ratios if n in stressed]
+            verdicts.append([path, c, ", ".join("%s %.3g" % (n, x) for n, x in ratios),
+                             ", ".join(n for n, x in ratios if x <= ROBUST_FACTOR) or "none",
+                             "**yes**" if yes else "**no**",
+                             ("**yes**" if all(where) else "**no**") + " (%s)" % ", ".join(stressed)
+                             if where else "untested (pinv within its limits everywhere)"])
+    TAB(["path", "solver", "peak speed ratio / pinv's, per robot", "rule holds on",
+         "more robust than pinv (every robot)?", "where pinv exceeds a velocity limit"], verdicts)
 
+    _speed_figure(D, "reach", "fig16_reach_speed", "‖θ̇‖ on reach (out to 5 cm beyond the reach at t = 4 s, and back)",
+                  "‖θ̇‖ over time on reach, one panel per robot: the target leaves the reach around t = 4 s.",
+                  save, plt, np, IMG)
+    _speed_figure(D, "wrist", "fig17_wrist_speed", "‖θ̇‖ on wrist (through the wrist alignment and back)",
+                  "‖θ̇‖ over time on wrist, one panel per robot: the wrist joint crosses its alignment "
+                  "once on the way out and once on the way back.", save, plt, np, IMG)
+
+
+def _speed_figure(D, path, fig_name, title, caption, save, plt, np, IMG):
+    """‖θ̇‖ over time of TRACE_SOLVERS on one singular path, one panel per robot (log scale)."""
     fig, axes = plt.subplots(1, len(ROBOTS), figsize=(13, 4.2), sharey=True)
     srcs = []
     for ax, (robot, name) in zip(axes, ROBOTS):
         ax.set_yscale("log")
         for s in TRACE_SOLVERS:
-            path = os.path.join(D, "reach", robot, s, "trace.csv")
-            srcs.append(path)
-            t, speed = _trace(path)
+            trace = os.path.join(D, path, robot, s, "trace.csv")
+            srcs.append(trace)
+            t, speed = _trace(trace)
             keep = t >= 0
             ax.plot(t[keep], np.maximum(speed[keep], 1e-4), color=color_of(s), linewidth=1, label=s)
         ax.set_title(name)
@@ -142,7 +181,6 @@ def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
         ax.set_xlim(0, 8)
     axes[0].set_ylabel("‖θ̇‖ [rad/s] (log, floor 1e-4)")
     axes[0].legend(loc="upper left", fontsize=8)
-    fig.suptitle("Robust to singularities? ‖θ̇‖ on reach (out to 5 cm beyond the reach at t = 4 s, and back)")
-    save(fig, "fig16_reach_speed", srcs, "reach speed")
-    IMG("figures/fig16_reach_speed.png", "‖θ̇‖ over time on reach, one panel per robot: the "
-        "target leaves the reach around t = 4 s.")
+    fig.suptitle("Robust to singularities? " + title)
+    save(fig, fig_name, srcs, path + " speed")
+    IMG("figures/%s.png" % fig_name, caption)

@@ -201,7 +201,7 @@ int report_command(const ReportOptions& o) {
     sweeps.push_back(load_sweep(file));
     if (name == "solvers") add_plugin_solvers(sweeps.back());
   }
-  const std::vector<Scenario> reach = load_reach_scenarios(scenarios);
+  const std::vector<SingularRun> singular = load_singular_scenarios(scenarios);
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
   model.site_id(kin.site);
   if (stiff.model != kin.model || lim.model != kin.model)
@@ -227,16 +227,18 @@ int report_command(const ReportOptions& o) {
     std::fprintf(stderr, "report: %s ... %.1f s\n", what.c_str(), s);
   };
 
-  step("runs", "kinematic, dynamic, limit and reach runs (" + std::to_string(8 + reach.size() * reach_trace_solvers().size()) + " runs, " + std::to_string(jobs) + " jobs)", [&] {
+  const std::size_t n_runs = 8 + singular.size() * singular_trace_solvers().size();
+  step("runs", "kinematic, dynamic, limit, reach and wrist runs (" + std::to_string(n_runs) + " runs, " +
+                   std::to_string(jobs) + " jobs)", [&] {
     std::vector<RunTask> tasks;
     for (const auto& s : pair) tasks.push_back({&dyn, &dyn_model, s, data / "dynamic"});  // the longest first
     tasks.push_back({&stiff, &model, "qp-pdnn", data / "dynamic_stiff"});
     for (const auto& s : pair) tasks.push_back({&kin, &model, s, data / "kinematic"});
     tasks.push_back({&kin, &model, "qp-exact", data / "kinematic"});  // Fig. 5's exact QP
     for (const auto& s : pair) tasks.push_back({&lim, &model, s, data / "limit"});
-    for (const auto& sc : reach)
-      for (const auto& s : reach_trace_solvers())
-        tasks.push_back({&sc, shared_model(sc.model).get(), s, data / "reach" / fs::path(sc.model).parent_path().filename()});
+    for (const auto& sr : singular)
+      for (const auto& s : singular_trace_solvers())
+        tasks.push_back({&sr.scenario, shared_model(sr.scenario.model).get(), s, data / sr.path / sr.robot});
     run_tasks(tasks, jobs);
   });
 

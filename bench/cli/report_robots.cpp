@@ -11,18 +11,21 @@ std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::fi
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& r : report_robots())
     if (r != "kuka_lwr") out.emplace_back("robot_" + r, (scenarios / "report" / ("robot_" + r + ".yaml")).string());
-  for (const auto& r : report_robots())
-    out.emplace_back("reach_" + r, (scenarios / "report" / ("reach_" + r + ".yaml")).string());
+  for (const char* path : {"reach", "wrist"})
+    for (const auto& r : report_robots())
+      out.emplace_back(path + ("_" + r), (scenarios / "report" / (path + ("_" + r) + ".yaml")).string());
   return out;
 }
 
-std::vector<Scenario> load_reach_scenarios(const std::filesystem::path& scenarios) {
-  std::vector<Scenario> out;
-  for (const auto& r : report_robots()) out.push_back(load_scenario((scenarios / r / "reach.yaml").string()));
+std::vector<SingularRun> load_singular_scenarios(const std::filesystem::path& scenarios) {
+  std::vector<SingularRun> out;
+  for (const char* path : {"reach", "wrist"})
+    for (const auto& r : report_robots())
+      out.push_back({path, r, load_scenario((scenarios / r / (path + std::string(".yaml"))).string())});
   return out;
 }
 
-const std::vector<std::string>& reach_trace_solvers() {
+const std::vector<std::string>& singular_trace_solvers() {
   static const std::vector<std::string> solvers{"pinv", "dls", "qp-exact", "qp-pdnn"};
   return solvers;
 }

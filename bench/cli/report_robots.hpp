@@ -13,11 +13,16 @@ namespace ikb::cli {
 // The robots, in the report's order (folders of models/ and scenarios/).
 const std::vector<std::string>& report_robots();
 // (data folder name, sweep file): robot_<robot> (figure8, every solver; the LWR's is the solvers
-// sweep) and reach_<robot> (reach, every solver), under scenarios/report/.
+// sweep), reach_<robot> (reach, every solver) and wrist_<robot> (wrist, every solver), under
+// scenarios/report/.
 std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::filesystem::path& scenarios);
-// scenarios/<robot>/reach.yaml per robot, loaded and checked, and the solvers whose traces the
-// report keeps (DIR/data/reach/<robot>/<solver>/).
-std::vector<Scenario> load_reach_scenarios(const std::filesystem::path& scenarios);
-const std::vector<std::string>& reach_trace_solvers();
+// scenarios/<robot>/reach.yaml and wrist.yaml per robot, loaded and checked, and the solvers whose
+// traces the report keeps (DIR/data/<path>/<robot>/<solver>/, path = reach or wrist).
+struct SingularRun {
+  std::string path, robot;
+  Scenario scenario;
+};
+std::vector<SingularRun> load_singular_scenarios(const std::filesystem::path& scenarios);
+const std::vector<std::string>& singular_trace_solvers();
 
 }  // namespace ikb::cli
