@@ -59,9 +59,10 @@ int run_command(const RunOptions& o) {
     rows.push_back(r.summary);
   }
   pub.commit();
-  std::printf("scenario %s (%s): %s (%s), period %g s, T = %g s, dt = %g s -> %s/\n", sc.name.c_str(),
+  const std::string orientation = sc.orientation ? " + orientation (" + sc.orientation_params.describe() + ")" : "";
+  std::printf("scenario %s (%s): %s (%s)%s, period %g s, T = %g s, dt = %g s -> %s/\n", sc.name.c_str(),
               sc.file.c_str(), sc.trajectory_type.c_str(), sc.trajectory_params.describe().c_str(),
-              sc.trajectory->period(), sc.duration, sc.dt, out.string().c_str());
+              orientation.c_str(), sc.trajectory->period(), sc.duration, sc.dt, out.string().c_str());
   std::fputs(ikb::comparison_table(rows).c_str(), stdout);
   return 0;
 }

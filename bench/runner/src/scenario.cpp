@@ -70,13 +70,14 @@ YAML::Node read_trajectory(YamlFields& f, const std::string& file, Scenario& s) 
     std::vector<std::string> types;
     for (const auto* e : trajectory_catalog()) types.push_back(e->type);
     t.string("type", s.trajectory_type, types);
-    if (t.has("orientation")) orientation = t.child("orientation");
+    const bool oriented = t.has("orientation");
+    if (oriented) orientation = t.child("orientation");
     const TrajectoryEntry& entry = *find_trajectory(s.trajectory_type);
     s.trajectory_params = read_params(t, entry.params, {"type", "orientation"});
     s.trajectory = with_param_errors(t, node, [&] {
       return std::shared_ptr<const Trajectory>(make_trajectory(entry, s.trajectory_params));
     });
-    if (t.has("orientation")) {
+    if (oriented) {
       YamlFields o(orientation, file, "trajectory.orientation.");
       s.orientation_params = read_params(o, orientation_params());
       s.orientation = with_param_errors(o, orientation, [&] {

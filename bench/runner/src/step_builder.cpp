@@ -83,9 +83,8 @@ void StepBuilder::build(double t, const JointVec& theta, const JointVec& qdot, P
   if (mass_) data_.inertia(p.H);  // true kinetic energy ½θ̇ᵀM(θ)θ̇
 
   path_.at(t, k.rd, k.vd, k.ad);
-  const Eigen::Matrix3d* orientation = sc_.orientation ? &k.Rd : &R_hold_;
   if (sc_.orientation) sc_.orientation->at(t, R_hold_, k.Rd, k.wd, k.wdd);  // R_d(t), ω_d, ω̇_d
-  const Eigen::AngleAxisd rot_err(*orientation * k.R.transpose());
+  const Eigen::AngleAxisd rot_err(k.Rd * k.R.transpose());  // k.Rd = R_hold_ without a path
   const Eigen::Vector3d e_rot = rot_err.angle() * rot_err.axis();  // rotation vector, world
   k.rot_error = rot_err.angle();
 
