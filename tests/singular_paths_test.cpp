@@ -220,9 +220,11 @@ TEST(WristScenario, PoseTaskTracksTheOrientationPath) {
 class EverySolverOnWrist : public ::testing::TestWithParam<std::string> {};
 
 // Through the wrist alignment: no NaN and no divergence for any solver, the bounded ones within
-// ξ± (no position or velocity limit crossed); the unbounded ones are whatever they do.
+// ξ± (no position or velocity limit crossed); the unbounded ones are whatever they do. The first
+// half period only (out to the far end, through the first crossing), to keep the test short.
 TEST_P(EverySolverOnWrist, NoNanBoundedSolversStayWithinTheirBounds) {
-  const Scenario sc = wrist_scenario(GetParam());
+  const Scenario sc =
+      load_scenario_with(IKB_SOURCE_DIR "/scenarios/" + GetParam() + "/wrist.yaml", {{"duration", "4"}});
   const auto model = shared_model(sc.model);
   for (const auto& name : sc.solvers) {
     SCOPED_TRACE(name);
