@@ -109,6 +109,9 @@ int list_command(bool params, bool trajectories) {
       std::printf("%-13s %s\n", t->type.c_str(), t->description.c_str());
       if (params) print_params(t->params);
     }
+    std::printf("%-13s %s\n", "orientation", "any type's optional block trajectory.orientation (task: pose): the flange "
+                "turned about one axis and back, R_d = Rot(a, phi(t)) R_start (docs/trajectories.md)");
+    if (params) print_params(ikb::orientation_params());
     return 0;
   }
   for (const auto* s : ikb::solver_catalog()) {
