@@ -59,9 +59,10 @@ int run_command(const RunOptions& o) {
     rows.push_back(r.summary);
   }
   pub.commit();
-  std::printf("scenario %s (%s): %s (%s), period %g s, T = %g s, dt = %g s -> %s/\n", sc.name.c_str(),
+  const std::string orientation = sc.orientation ? " + orientation (" + sc.orientation_params.describe() + ")" : "";
+  std::printf("scenario %s (%s): %s (%s)%s, period %g s, T = %g s, dt = %g s -> %s/\n", sc.name.c_str(),
               sc.file.c_str(), sc.trajectory_type.c_str(), sc.trajectory_params.describe().c_str(),
-              sc.trajectory->period(), sc.duration, sc.dt, out.string().c_str());
+              orientation.c_str(), sc.trajectory->period(), sc.duration, sc.dt, out.string().c_str());
   std::fputs(ikb::comparison_table(rows).c_str(), stdout);
   return 0;
 }
@@ -108,6 +109,9 @@ int list_command(bool params, bool trajectories) {
       std::printf("%-13s %s\n", t->type.c_str(), t->description.c_str());
       if (params) print_params(t->params);
     }
+    std::printf("%-13s %s\n", "orientation", "any type's optional block trajectory.orientation (task: pose): the flange "
+                "turned about one axis and back, R_d = Rot(a, phi(t)) R_start (docs/trajectories.md)");
+    if (params) print_params(ikb::orientation_params());
     return 0;
   }
   for (const auto* s : ikb::solver_catalog()) {
