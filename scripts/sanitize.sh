@@ -8,11 +8,7 @@
 # Not run here (they stay in the release ctest): simulation.* (ikb_simulation_tests: whole 60 s
 # simulations per suite, minutes each under ASan), report.* (the whole report and headless
 # Chromium), the perf and accuracy gates (Release only), and QpPdnn.FixedPoint* (thousands of
-# network steps: over 600 s under the sanitizers). Also not run here, an open finding: the contract's
-# KKT check of qp-pdnn against qp-exact (SolverContract.QpSolversMeetTheKktConditionsOfQpExact/
-# qp_pdnn) fails in this clang-14 build (max |θ̇ − θ̇*| 0.48 on the 40 robot problems) while the
-# release (gcc) build agrees to 1.4e-11 and QpPdnn.FixedPoint* passes here; not yet understood.
-# Leaks inside libOSMesa are suppressed
+# network steps: over 600 s under the sanitizers). Leaks inside libOSMesa are suppressed
 # (tests/sanitizers/lsan.supp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +20,6 @@ cmake --build --preset asan -j "$(nproc)" --target ikbench ikb_tests ikb_fuzz_re
   ikb_plugin_broken ikb_plugin_wrong_version ikb_plugin_no_entry
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp"
-slow='^(simulation|report|perf|accuracy)\.|^QpPdnn\.FixedPoint|QpSolversMeetTheKktConditionsOfQpExact/qp_pdnn'
+slow='^(simulation|report|perf|accuracy)\.|^QpPdnn\.FixedPoint'
 ctest --preset asan -j "$(nproc)" -E "$slow"
 [[ "$fuzz_seconds" == 0 ]] || bash scripts/fuzz.sh "$fuzz_seconds"

@@ -35,6 +35,24 @@ class SolverContract : public ::testing::TestWithParam<std::string> {
   }
 };
 
+// The contract's problems are the same on every compiler: draw() takes the posture, then v, then
+// w, as written (when they were arguments of one call GCC drew v first and clang the posture, and
+// clang's problems held one on which qp-pdnn needed 2·10⁶ calls to settle).
+TEST(ContractProblems, AreDrawnInTheOrderWritten) {
+  contract::RobotProblems robot(IKB_MODELS_DIR "/kuka_lwr/scene.xml");
+  std::mt19937_64 a(600), b(600);
+  for (int i = 0; i < 6; ++i) {
+    const bool regular = i % 3 == 0, pose = i % 2 == 1;
+    const Problem p = robot.draw(a, regular, 0.3, pose, 0.05);
+    const JointVec q = regular ? robot.regular_posture(b) : robot.any_posture(b);
+    const Eigen::Vector3d v = 0.3 * contract::gaussian3(b);
+    const Eigen::Vector3d w = pose ? Eigen::Vector3d(0.05 * contract::gaussian3(b)) : Eigen::Vector3d::Zero();
+    EXPECT_EQ(p.theta, q) << "draw " << i;
+    EXPECT_EQ(Eigen::Vector3d(p.rdot.head<3>()), v) << "draw " << i;
+    if (pose) EXPECT_EQ(Eigen::Vector3d(p.rdot.tail<3>()), w) << "draw " << i;
+  }
+}
+
 TEST_P(SolverContract, MeetsTheTaskWhenFeasibleAndRegular) { expect_pass(contract::task_position(subject(), robot())); }
 TEST_P(SolverContract, MeetsThePoseTaskWhenFeasibleAndRegular) { expect_pass(contract::task_pose(subject(), robot())); }
 

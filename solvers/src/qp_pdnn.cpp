@@ -179,7 +179,7 @@ const SolverEntry& qp_pdnn_entry() {
         return std::make_unique<QpPdnn>(p);
       },
       /*check=*/nullptr,
-      /*settle_calls=*/100000};  // 100 s of network time at Δt = 1 ms: the fixed point
+      /*settle_calls=*/10000000};  // up to 10⁴ s of network time at Δt = 1 ms (contract: until θ̇ settles)
   return e;
 }
 

@@ -25,12 +25,6 @@ Check make(std::string name, bool ok, std::string figure, std::string threshold)
   return {std::move(name), ok ? Outcome::pass : Outcome::fail, std::move(figure), std::move(threshold)};
 }
 
-Eigen::Vector3d gaussian3(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  const double x = n(rng), y = n(rng), z = n(rng);  // sequenced: the same draws on every compiler
-  return {x, y, z};
-}
-
 bool bit_equal(const JointVec& a, const JointVec& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
@@ -46,8 +40,15 @@ Subject default_subject(const SolverEntry& entry, const SolverContext& context) 
 
 StepResult settled_step(const SolverEntry& entry, Solver& s, const Problem& p, JointVec& qdot) {
   s.reset();
-  StepResult r;
-  for (int i = 0; i < std::max(1, entry.settle_calls); ++i) r = s.solve(p, qdot);
+  StepResult r = s.solve(p, qdot);
+  JointVec last = qdot;
+  for (int i = 1; i < entry.settle_calls; ++i) {
+    r = s.solve(p, qdot);
+    if (qdot.size() == last.size() && qdot.allFinite() &&
+        (qdot - last).cwiseAbs().maxCoeff() <= kSettled * (1.0 + qdot.cwiseAbs().maxCoeff()))
+      break;  // at its fixed point
+    last = qdot;
+  }
   return r;
 }
 
@@ -82,9 +83,7 @@ Check task_pose(const Subject& s, RobotProblems& robot) {
   int regular = 0, counted = 0;
   double worst = 0;
   for (int draw = 0; draw < 2000 && regular < 30; ++draw) {
-    const JointVec q = robot.regular_posture(rng);
-    const Eigen::Vector3d v = 0.03 * gaussian3(rng);
-    const Problem p = robot.at(q, v, true, 0.05 * gaussian3(rng));
+    const Problem p = robot.draw(rng, /*regular=*/true, 0.03, /*pose=*/true, 0.05);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd{Eigen::MatrixXd(p.J)};
     const auto& sv = svd.singularValues();
     if (sv.minCoeff() < 0.1 * sv.maxCoeff()) continue;  // regular for the 6-D task too (cond < 10)
@@ -115,8 +114,7 @@ Check bounds(const Subject& s, RobotProblems& robot) {
   std::mt19937_64 rng(300);
   double worst = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    const JointVec q = robot.any_posture(rng);
-    const Problem p = robot.at(q, 2.0 * gaussian3(rng));  // often infeasible
+    const Problem p = robot.draw(rng, /*regular=*/false, 2.0);  // often infeasible
     JointVec qdot(robot.dof());
     solver->solve(p, qdot);  // one step from the previous state, as in a run
     const double out = std::max((p.lower - qdot).maxCoeff(), (qdot - p.upper).maxCoeff());
@@ -152,7 +150,7 @@ Check determinism(const Subject& s, RobotProblems& robot) {
   std::mt19937_64 rng(500);
   std::vector<Problem> seq;
   for (int i = 0; i < 40; ++i)
-    seq.push_back(robot.at(robot.regular_posture(rng), 0.1 * gaussian3(rng), i % 3 == 2, 0.05 * gaussian3(rng)));
+    seq.push_back(robot.draw(rng, /*regular=*/true, 0.1, /*pose=*/i % 3 == 2, 0.05));
   auto pass = [&](Solver& solver) {
     std::vector<JointVec> out;
     for (const auto& p : seq) {
@@ -181,9 +179,11 @@ Check determinism(const Subject& s, RobotProblems& robot) {
 Check allocations(const Subject& s, RobotProblems& robot) {
   std::mt19937_64 rng(400);
   std::vector<Problem> problems;
-  for (int i = 0; i < 20; ++i)
-    problems.push_back(robot.at(robot.regular_posture(rng), 0.1 * gaussian3(rng), i % 2 == 1,
-                                Eigen::Vector3d(0.0, 0.1, 0.0)));
+  for (int i = 0; i < 20; ++i) {
+    const JointVec q = robot.regular_posture(rng);  // then v: sequenced, as in draw()
+    const Eigen::Vector3d v = 0.1 * gaussian3(rng);
+    problems.push_back(robot.at(q, v, i % 2 == 1, Eigen::Vector3d(0.0, 0.1, 0.0)));
+  }
   const auto solver = s.make();
   JointVec qdot(robot.dof());
   for (const auto& p : problems) solver->solve(p, qdot);  // warm-up: first-use set-up allowed
@@ -202,7 +202,7 @@ Check kkt(const Subject& s, RobotProblems& robot) {
   int solved = 0;
   double worst_x = 0, worst_kkt = 0;
   for (int attempt = 0; attempt < 400 && solved < 40; ++attempt) {
-    const Problem p = robot.at(robot.any_posture(rng), 0.3 * gaussian3(rng));  // bounds often active
+    const Problem p = robot.draw(rng, /*regular=*/false, 0.3);  // bounds often active
     JointVec star(robot.dof()), x(robot.dof());
     exact.reset();
     if (exact.solve(p, star).status != Status::ok) continue;  // infeasible: no minimiser to compare

@@ -51,4 +51,17 @@ JointVec RobotProblems::any_posture(std::mt19937_64& rng) const {
   return q;
 }
 
+Problem RobotProblems::draw(std::mt19937_64& rng, bool regular, double v_scale, bool pose, double w_scale) {
+  const JointVec q = regular ? regular_posture(rng) : any_posture(rng);
+  const Eigen::Vector3d v = v_scale * gaussian3(rng);
+  const Eigen::Vector3d w = pose ? Eigen::Vector3d(w_scale * gaussian3(rng)) : Eigen::Vector3d::Zero();
+  return at(q, v, pose, w);
+}
+
+Eigen::Vector3d gaussian3(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double x = n(rng), y = n(rng), z = n(rng);  // sequenced: the same draws on every compiler
+  return {x, y, z};
+}
+
 }  // namespace ikb::contract

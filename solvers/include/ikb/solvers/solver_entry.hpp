@@ -44,8 +44,9 @@ struct SolverEntry {
   // Cross-field checks the ranges cannot express (e.g. rtk's fade > cut), run by the scenario
   // loader on every section it reads; throws ParamError. nullptr: none.
   void (*check)(const ParamSet& params) = nullptr;
-  // solve() calls on one unchanged problem before θ̇ is the solver's answer, for the contract's
-  // task checks (1; more for a network that converges over control steps, as qp-pdnn).
+  // At most this many solve() calls on one unchanged problem before θ̇ is the solver's answer,
+  // for the contract's task checks, which stop earlier once θ̇ stops changing (1; more for a
+  // network that converges over control steps, as qp-pdnn).
   int settle_calls = 1;
 
   const std::string& section_name() const { return section.empty() ? name : section; }

@@ -46,6 +46,11 @@ class RobotProblems {
   JointVec regular_posture(std::mt19937_64& rng);
   // A posture anywhere within 99 % of each range (near the limits too).
   JointVec any_posture(std::mt19937_64& rng) const;
+  // A seeded problem drawn in this order on every compiler: the posture (regular or any), then
+  // v = v_scale·gaussian3, then for the pose task w = w_scale·gaussian3. (Draws written as
+  // arguments of one call, at(any_posture(rng), gaussian3(rng)), are unsequenced: GCC and clang
+  // drew different problems.)
+  Problem draw(std::mt19937_64& rng, bool regular, double v_scale, bool pose = false, double w_scale = 0.0);
   int dof() const { return model_.dof(); }
   const RobotModel& model() const { return model_; }
 
@@ -55,8 +60,15 @@ class RobotProblems {
   int ee_;
 };
 
-// One control step as the contract's task checks count it: reset, then entry.settle_calls
-// solve() calls on the same problem.
+// Three independent N(0, 1) draws, in order.
+Eigen::Vector3d gaussian3(std::mt19937_64& rng);
+
+// One control step as the contract's task checks count it: reset, then solve() on the same
+// problem until a call moves θ̇ by at most kSettled·(1 + |θ̇|∞) (its fixed point) or
+// entry.settle_calls calls. A network's convergence rate varies by orders of magnitude from one
+// problem to the next (qp-pdnn: ~2·10⁴ calls on most problems, 2·10⁶ on one whose free joints'
+// Jacobian is nearly rank-deficient), so a fixed count is either too short or far too slow.
+inline constexpr double kSettled = 1e-14;
 StepResult settled_step(const SolverEntry& entry, Solver& s, const Problem& p, JointVec& qdot);
 
 // Jθ̇ ≈ ṙ on 100 random regular problems: relative miss < 1e-6 (exact), < 0.05 (damped), or
