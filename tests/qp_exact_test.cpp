@@ -200,6 +200,37 @@ TEST(QpExact, InfeasibleTaskGivesTheBoundedLeastSquaresFit) {
   EXPECT_EQ(checked, 40);
 }
 
+// A joint whose column of J is at rounding size (the LWR's joint 7 when the point lies on its
+// axis) does not change the fit: warm infeasible steps keep it free at its minimum-energy value
+// (0 for diagonal H) and take the fast exit, two subproblem solves at most, with the same θ̇ as
+// the brute-force fit on the other joints. (Before, bounded least squares drove it onto a bound and phase 2 took
+// 9-14 solves to bring it back.)
+TEST(QpExact, InfeasibleStepsWithAJointThatDoesNotMoveThePointTakeTheFastExit) {
+  std::mt19937_64 rng(23);
+  int fast = 0, steps = 0;
+  for (int seq = 0; seq < 10; ++seq) {
+    Problem p = test::random_problem(rng, 3, 0.5);
+    p.J.col(6) << 1e-17, -2e-17, 0.0;
+    const TaskVec rdot = 20.0 * p.rdot;  // far outside J(box)
+    QpExact solver;
+    for (int k = 0; k < 10; ++k, ++steps) {
+      p.rdot = rdot;
+      p.rdot(0) += 0.01 * k;  // a slowly moving target, as along a path
+      JointVec x(kLwrDof);
+      const StepResult r = solver.solve(p, x);
+      ASSERT_EQ(r.status, Status::infeasible) << "sequence " << seq << " step " << k;
+      EXPECT_LT(std::abs(x(6)), 1e-12) << "sequence " << seq << " step " << k;
+      // the brute force's relative SVD threshold cannot free joint 7 alone: compare the others and the fit
+      const JointVec ref = brute_force_fit(p);
+      EXPECT_NEAR((p.J * x - p.rdot).norm(), (p.J * ref - p.rdot).norm(), 1e-10);
+      EXPECT_LT((x - ref).head(6).cwiseAbs().maxCoeff(), 1e-8) << "sequence " << seq << " step " << k
+                                                               << "\n x   " << x.transpose() << "\n ref " << ref.transpose();
+      if (k > 0) fast += r.iterations <= 2;
+    }
+  }
+  EXPECT_GE(fast, 85) << "of 90 warm steps";  // a new active set now and then costs more
+}
+
 TEST(QpExact, PdnnConvergesToTheExactSolution) {
   std::mt19937_64 rng(5);
   Problem p = test::random_problem(rng, 3, 1.0);

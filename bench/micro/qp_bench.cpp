@@ -5,7 +5,8 @@
 // the clock's median overhead subtracted; the minimum filters out preemption on a loaded
 // machine); over the problems: mean_ns, med_ns, p99_ns, p999_ns; non_ok (share of steps not
 // Status::ok); and, from an untimed pass before: kkt (largest KKT residual of eqs. 5, 6, 9 over
-// the ok steps), dx_ref (largest |θ̇ − θ̇_reference| over the set), n_differ (problems with
+// the ok steps), kkt_fit (the same over the infeasible steps for the compromise's QP, ṙ replaced
+// by the fit Jθ̇), dx_ref (largest |θ̇ − θ̇_reference| over the set), n_differ (problems with
 // |θ̇ − θ̇_reference| > 1e-6), dres_ref (largest relative excess of ‖Jθ̇ − ṙ‖ over the
 // reference's: > 0 where the reference fits ṙ better), solves (mean subproblem solves per step),
 // max_iter (share of steps that ran out of active-set changes).
@@ -59,7 +60,7 @@ void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std:
     if (s.name == set_name) set = &s;
   const std::vector<Problem>& ps = set->problems;
   // untimed pass: accuracy against the KKT conditions and the reference
-  double kkt = 0, dx = 0, dres = 0;
+  double kkt = 0, kkt_fit = 0, dx = 0, dres = 0;
   int differ = 0;
   long long iters = 0, capped = 0;
   {
@@ -78,6 +79,11 @@ void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std:
       const double rr = (p.J * xr - p.rdot).norm();
       if (rr > 1e-9) dres = std::max(dres, ((p.J * x - p.rdot).norm() - rr) / rr);
       if (exact && r.status == Status::ok) kkt = std::max(kkt, test::kkt_residual(p, x, exact->multiplier()));
+      if (exact && r.status == Status::infeasible) {  // the minimum-energy fit: the QP with ṙ := Jθ̇
+        Problem fit = p;
+        fit.rdot = p.J * x;
+        kkt_fit = std::max(kkt_fit, test::kkt_residual(fit, x, exact->multiplier()));
+      }
     }
   }
   auto solver = make(which);
@@ -106,6 +112,7 @@ void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std:
   state.counters["p999_ns"] = quantile(best, 0.999);
   state.counters["non_ok"] = static_cast<double>(non_ok) / n;
   state.counters["kkt"] = kkt;
+  state.counters["kkt_fit"] = kkt_fit;
   state.counters["dx_ref"] = dx;
   state.counters["n_differ"] = differ;
   state.counters["max_iter"] = static_cast<double>(capped) / static_cast<double>(ps.size());

@@ -65,6 +65,21 @@ void make_independent(const Problem& p, std::int8_t* st) {
   }
 }
 
+// Joints whose column of J is below 1e-9 of J's largest entry (bit i set).
+Mask inert_joints(const Problem& p, int n) {
+  const int m = p.task_dim();
+  double jmax = 0.0;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < m; ++k) jmax = std::max(jmax, std::abs(p.J(k, i)));
+  Mask inert = 0;
+  for (int i = 0; i < n; ++i) {
+    double c = 0.0;
+    for (int k = 0; k < m; ++k) c = std::max(c, std::abs(p.J(k, i)));
+    if (c <= 1e-9 * jmax) inert |= 1u << i;
+  }
+  return inert;
+}
+
 // Phase 1: BVLS from x (clamped), stops at the first point with Jθ̇ = ṙ. False: the least-squares
 // optimum has a nonzero residual (infeasible). capped: the budget ran out.
 template <class K>
@@ -72,7 +87,12 @@ bool bounded_least_squares(const Problem& p, K& kkt, K& lsq, const Tolerances& t
                            Counters& count, double* x, std::int8_t* st, bool& capped) {
   const int n = kkt.n(), m = kkt.m();
   clamp(p, n, x);
-  for (int i = 0; i < n; ++i) st[i] = x[i] <= p.lower(i) ? kLower : x[i] >= p.upper(i) ? kUpper : kFree;
+  // A joint whose column of J is at rounding size (the LWR's joint 7 for a point on its axis) does
+  // not change the fit: it stays free where it is and takes no step (else the pseudo-inverse's
+  // rounding drives it onto a bound, and phase 2 needs ~10 changes to bring it back).
+  const Mask inert = inert_joints(p, n);
+  for (int i = 0; i < n; ++i)
+    st[i] = inert >> i & 1u ? kFree : x[i] <= p.lower(i) ? kLower : x[i] >= p.upper(i) ? kUpper : kFree;
   std::uint32_t tried = 0;  // joints freed without progress since the last step (Stark-Parker)
   int just_freed = -1;
   const double* rdot = p.rdot.data();
@@ -90,6 +110,7 @@ bool bounded_least_squares(const Problem& p, K& kkt, K& lsq, const Tolerances& t
     Mask free = 0;
     for (int i = 0; i < n; ++i)
       if (st[i] == kFree) free |= 1u << i;
+    free &= ~inert;
     if (free) {
       lsq.solve(free, zero, res, step, y);
       ++count.solves;
@@ -170,12 +191,41 @@ bool subproblem(const Problem& p, K& kkt, const std::int8_t* st, const double* r
   return (rk == m && free != 0) || kkt.task_residual(x, r) <= cons_tol;
 }
 
+// The KKT conditions of phase 2 at the subproblem solution (xh, lh) of the working set st: free
+// joints inside the box and stationary, fixed ones with multipliers of the right sign, λ finite.
+template <class K>
+bool kkt_holds(const Problem& p, const K& kkt, const std::int8_t* st, const double* xh, const double* lh,
+               const Tolerances& tol, double jmax) {
+  const int n = kkt.n(), m = kkt.m();
+  for (int k = 0; k < m; ++k)
+    if (!std::isfinite(lh[k])) return false;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(xh[i])) return false;
+    if (!(p.lower(i) < p.upper(i))) continue;
+    const double g = kkt.mu(i, xh, lh);
+    const bool ok = st[i] == kFree ? xh[i] >= p.lower(i) - tol.ftol && xh[i] <= p.upper(i) + tol.ftol && std::abs(g) <= tol.dtol
+                                   : (st[i] == kLower ? -g : g) <= tol.dtol;
+    if (!ok) return false;
+    // a column of rounding size (a joint that does not move the point) must not carry
+    // stationarity: |Jᵢᵀλ| would be rounding times a large λ (S near-singular)
+    double c = 0.0, jl = 0.0;
+    for (int k = 0; k < m; ++k) {
+      c = std::max(c, std::abs(p.J(k, i)));
+      jl += p.J(k, i) * lh[k];
+    }
+    if (st[i] == kFree && c <= 1e-9 * jmax && !(std::abs(jl) <= tol.dtol)) return false;
+  }
+  return true;
+}
+
 template <class K>
 PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& tol, int budget,
                           Counters& count, double* x, double* lam, std::int8_t* st) {
   const int n = kkt.n(), m = kkt.m();
   PrimalOutcome out;
   double target[6];
+  std::int8_t entry[kMaxJoints];  // the working set we came with (warm: the last step's final one)
+  std::copy(st, st + n, entry);
   out.feasible = bounded_least_squares(p, kkt, lsq, tol, budget, count, x, st, out.capped);
   for (int k = 0; k < m; ++k) {
     double s = 0.0;
@@ -220,21 +270,18 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     for (int i = 0; i < n && ok; ++i) ok = !(std::abs(w[i]) <= wtol) || t * std::abs(w[i]) <= tol.dtol;
     if (ok) {
       for (int k = 0; k < m; ++k) lh[k] += t * rho[k];
-      for (int i = 0; i < n && ok; ++i) {
-        if (!(p.lower(i) < p.upper(i))) continue;
-        const double g = kkt.mu(i, xh, lh);
-        if (st[i] == kFree) ok = xh[i] >= p.lower(i) - tol.ftol && xh[i] <= p.upper(i) + tol.ftol && std::abs(g) <= tol.dtol;
-        else ok = (st[i] == kLower ? -g : g) <= tol.dtol;
-        // a column of rounding size (a joint that does not move the point) must not carry
-        // stationarity: |Jᵢᵀλ| would be rounding times a large λ (S near-singular)
-        double c = 0.0, jl = 0.0;
-        for (int k = 0; k < m; ++k) {
-          c = std::max(c, std::abs(p.J(k, i)));
-          jl += p.J(k, i) * lh[k];
-        }
-        if (ok && st[i] == kFree && c <= 1e-9 * jmax) ok = std::abs(jl) <= tol.dtol;
-      }
-      for (int k = 0; k < m && ok; ++k) ok = std::isfinite(lh[k]);
+      ok = kkt_holds(p, kkt, st, xh, lh, tol, jmax);
+    }
+    // Else the working set we came with, when it is another: warm, it is the last step's final
+    // one, which at a degenerate vertex (the fit's bounds with zero multipliers) keeps such joints
+    // free at their bound; its λ is unique when J_F has full rank. Accepted on the same test.
+    // (Not when it has no fixed joint: a cold start's, whose subproblem the dual start tried.)
+    if (!ok && !std::equal(entry, entry + n, st) && std::any_of(entry, entry + n, [](std::int8_t e) { return e != kFree; })) {
+      int rank = 0;
+      ok = subproblem(p, kkt, entry, target, 1e3 * tol.cons_tol, xh, lh, &rank) && rank == m &&
+           kkt_holds(p, kkt, entry, xh, lh, tol, jmax);
+      ++count.solves;
+      if (ok) std::copy(entry, entry + n, st);
     }
     if (ok) {
       for (int i = 0; i < n; ++i) x[i] = xh[i];

@@ -2,11 +2,15 @@
 #include "qp_kkt.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <type_traits>
 
 namespace ikb::qp {
 namespace {
+
+constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
 
 // The helpers take the size as K > 0 at compile time (unrolled loops) or k at run time (K = 0).
 // In-place Cholesky A = LLᵀ of the leading k × k block (lower triangle read and written); false
@@ -88,24 +92,29 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
   m_ = p.task_dim();
   have_factor_ = false;
   updates_ = true;
+  const double* Jd = p.J.data();  // m × n, column-major: column i at Jd + i·m
+  const double* Hd = p.H.data();  // n × n, column-major
   double probe = 0.0;  // stays 0 unless some input is NaN or ±∞ (∞·0 = NaN)
   for (int i = 0; i < n(); ++i) {
     for (int k = 0; k < m(); ++k) {
-      J_[i][k] = p.J(k, i);
-      probe += J_[i][k] * 0.0;
+      const double v = Jd[i * m() + k];
+      J_[i][k] = v;
+      probe += v * 0.0;
     }
     probe += (p.lower(i) + p.upper(i)) * 0.0;
   }
   for (int k = 0; k < m(); ++k) probe += p.rdot(k) * 0.0;
-  probe += (p.H.array() * 0.0).sum();
+  // Diagonal: the n − 1 runs of n entries between consecutive diagonal entries all ±0 (then
+  // finite; the diagonal itself is probed).
+  std::uint64_t off = 0;
+  for (int c = 0; c + 1 < n(); ++c)
+    for (int k = 1; k <= n(); ++k) off |= std::bit_cast<std::uint64_t>(Hd[c * (n() + 1) + k]);
+  diagonal_ = (off & ~kSign) == 0;
+  if (diagonal_)
+    for (int i = 0; i < n(); ++i) probe += Hd[i * (n() + 1)] * 0.0;
+  else
+    probe += (p.H.array() * 0.0).sum();
   if (!(probe == 0.0)) return Init::non_finite;
-  diagonal_ = true;
-  for (int c = 0; c < n() && diagonal_; ++c)
-    for (int r = 0; r < n(); ++r)
-      if (r != c && p.H(r, c) != 0.0) {
-        diagonal_ = false;
-        break;
-      }
   if (diagonal_) {
     for (int i = 0; i < n(); ++i) {
       h_[i] = p.H(i, i);
@@ -113,6 +122,7 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
       ish_[i] = 1.0 / std::sqrt(h_[i]);
       for (int k = 0; k < m(); ++k) Jh_[i][k] = J_[i][k] * ish_[i];
     }
+    s_scale_ = all_free_scale();
     return Init::ok;
   }
   // Dense H, factorised once per step: H = LLᵀ, Ĵᵀ = L⁻¹Jᵀ, G = JH⁻¹Jᵀ = ĴĴᵀ.
@@ -131,6 +141,7 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
       for (int i = 0; i < n(); ++i) s += Jh_[i][k] * Jh_[i][l];
       G_[k][l] = G_[l][k] = s;
     }
+  s_scale_ = all_free_scale();
   return Init::ok;
 }
 
@@ -145,6 +156,19 @@ void Kkt<N, M>::init_identity(const Problem& p) {
     h_[i] = ish_[i] = 1.0;
     for (int k = 0; k < m(); ++k) J_[i][k] = Jh_[i][k] = p.J(k, i);
   }
+  s_scale_ = all_free_scale();
+}
+
+// diag(ĴĴᵀ) = diag(S) with every joint free (both factorisations keep Ĵ in Jh_).
+template <int N, int M>
+double Kkt<N, M>::all_free_scale() const {
+  double d = 0.0;
+  for (int k = 0; k < m(); ++k) {
+    double s = 0.0;
+    for (int i = 0; i < n(); ++i) s += Jh_[i][k] * Jh_[i][k];
+    d = std::max(d, s);
+  }
+  return d;
 }
 
 template <int N, int M>
@@ -160,7 +184,7 @@ bool Kkt<N, M>::refactor_diagonal(Mask free) {
     for (int l = 0; l <= k; ++l) S_[k][l] = S[k][l];
   factored_ = free;
   have_factor_ = true;
-  return factor_s();
+  return factor_s(s_scale_);
 }
 
 template <int N, int M>
@@ -185,8 +209,8 @@ bool Kkt<N, M>::factor_diagonal(Mask free) {
 // chol(S_) into L_; pivoted (rank-revealing) Cholesky S(π,π) = LLᵀ with L m × rank when a pivot
 // falls below kRankTol of the largest diagonal.
 template <int N, int M>
-bool Kkt<N, M>::factor_s() {
-  double dmax = 0.0;
+bool Kkt<N, M>::factor_s(double scale) {
+  double dmax = scale;
   for (int k = 0; k < m(); ++k) dmax = std::max(dmax, S_[k][k]);
   double L[6][6];  // local: no aliasing with the members in the hot loop
   for (int k = 0; k < m(); ++k)
@@ -276,7 +300,7 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
       }
     }
     have_factor_ = false;
-    factor_s();
+    factor_s(0.0);
     apply_inverse(b, lam);
     return 0;
   }
@@ -341,7 +365,7 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
       S_[k][l] = s;
     }
   have_factor_ = false;
-  factor_s();
+  factor_s(s_scale_);
   apply_inverse(b, lam);
   double nu[kMaxJoints];
   for (int a = 0; a < na; ++a) {

@@ -15,8 +15,10 @@
 //    H_FF⁻¹ = W_FF − W_FA W_AA⁻¹ W_AF (block inverse) gives S = G − P_A W_AA⁻¹ P_Aᵀ (P = JW), with
 //    W's columns on A from L (uₐ = L⁻¹eₐ), a k × k Cholesky of W_AA for k = |A| fixed joints
 //    (usually 0-2) and no per-set factorisation of H;
-//  * either way an unpivoted Cholesky of S; a pivot below kRankTol of S's largest diagonal (J_F
-//    loses rank) switches to a pivoted Cholesky and the pseudo-inverse (rank reported).
+//  * either way an unpivoted Cholesky of S; a pivot below kRankTol of the largest diagonal of S
+//    with every joint free (J_F loses rank; measured against the whole J, so that a free set of
+//    rounding-size columns, e.g. a joint whose axis passes through the point, has rank 0 and not
+//    a full rank at 1e-34) switches to a pivoted Cholesky and the pseudo-inverse (rank reported).
 // No heap: fixed-capacity storage for n ≤ kMaxJoints, m ≤ kMaxTask.
 #include <cstdint>
 
@@ -58,9 +60,12 @@ class Kkt {
  private:
   bool factor_diagonal(Mask free);   // chol(S) for F, by update/downdate of the kept factor
   bool refactor_diagonal(Mask free);
-  bool factor_s();                   // S_ → L_ (pivoted when rank-deficient); false if rank < m
+  // S_ → L_ (pivoted when rank-deficient); false if rank < m. Pivots below kRankTol·scale count
+  // as zero (scale 0: S_'s own largest diagonal).
+  bool factor_s(double scale);
   void apply_inverse(double* b, double* lam) const;
   double hx(int i, const double* x) const;  // (Hθ̇)ᵢ
+  double all_free_scale() const;
 
   int n_ = 0, m_ = 0;
   bool diagonal_ = true;
@@ -72,6 +77,7 @@ class Kkt {
   double LH_[kMaxJoints][kMaxJoints];  // Cholesky factor of H (dense)
   double G_[6][6];              // JH⁻¹Jᵀ (dense)
   double S_[6][6];              // the last Schur complement (lower triangle)
+  double s_scale_ = 0.0;        // largest diagonal of S with every joint free: the rank scale
   // Cholesky factor of S (lower) and the free set it belongs to; pivoted form when rank < m:
   // S(π,π) = LLᵀ with L m × rank, and the Cholesky of LᵀL.
   double L_[6][6];

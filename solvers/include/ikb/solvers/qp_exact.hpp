@@ -34,8 +34,11 @@
 // documented compromise is the bounded least-squares fit of ṙ, and among all such fits (they
 // share the same Jθ̇ = r*) the one of minimum ½θ̇ᵀHθ̇: phase 2 run with r* = Jθ̇ of phase 1.
 // Phase 2's fast exit: the energy subproblem of phase 1's active set, accepted when its KKT
-// conditions hold with the multiplier λ + tρ (ρ = ṙ − r*; qp_exact_primal.cpp), so that a warm
-// infeasible step usually costs two subproblem solves. Status::infeasible. θ̇ is always inside ξ±.
+// conditions hold with the multiplier λ + tρ (ρ = ṙ − r*; qp_exact_primal.cpp), else the same test
+// on the working set the step came with (warm: the last step's final set), so that a warm
+// infeasible step usually costs one or two subproblem solves. Joints whose column of J is at
+// rounding size do not change the fit: phase 1 keeps them free and still, the energy subproblem
+// sets them. Status::infeasible. θ̇ is always inside ξ±.
 //
 // Status: ok (KKT residual ≤ kkt_tol), infeasible (the compromise above), max_iter (both budgets
 // exhausted: the fallback's current iterate is returned, feasible in phase 2, the best bounded
