@@ -167,6 +167,11 @@ def limit_behaviour(run, limits_deg):
     return lb
 
 
+def signed(v, fmt="%.3f"):
+    """'+ 1.000' / '− 1.000': a signed term of a sum, with a real minus sign."""
+    return (u"− " if v < 0 else "+ ") + fmt % abs(v)
+
+
 def mm(v):
     return "%.2f mm" % (v * 1e3)
 
@@ -502,7 +507,7 @@ def main(argv):
         a2.plot(xd * 1e3, [p[1] * 1e3 for p in dls_dt], "o", color=color_of(DLS), label="dls")
         xf = np.linspace(0, xd.max() * 1.05, 50)
         a2.plot(xf * 1e3, (dls_slope * xf + dls_icpt) * 1e3, "-", color=color_of(DLS), alpha=0.6,
-                label=u"fit: %.3f mm per ms · Δt %+.3f mm" % (dls_slope, dls_icpt * 1e3))
+                label=u"fit: %.3f mm per ms · Δt %s mm" % (dls_slope, signed(dls_icpt * 1e3)))
         a2.axhline(PAPER_DLS_M * 1e3, color="k", linestyle=":", label=u"paper: DLS ≈ 1 mm")
     a2.set_xlim(left=0)
     a2.set_ylim(bottom=0)
@@ -720,10 +725,10 @@ def main(argv):
              mm(PAPER_PEAK_M / max(ratios))))
     if math.isfinite(dls_slope):
         P(u"**DLS and Δt.** DLS has no lag; its error is eq. 32's Euler error and grows with Δt: "
-          u"fit Δr = %.3f mm per ms · Δt %+.3f mm over the Δt sweep (%d values). The paper's "
+          u"fit Δr = %.3f mm per ms · Δt %s mm over the Δt sweep (%d values). The paper's "
           u"\"≈ 1 mm\" fits Δt ≈ %.1f ms; at Δt = 1 ms DLS gives %s. The same Δt changes the "
           u"QP's Δr by only %s → %s (Δt %g → %g ms): its error is not the integration of eq. 32."
-          % (dls_slope, dls_icpt * 1e3, len(dls_dt), dt_1mm * 1e3, mm(S(kd, "err")),
+          % (dls_slope, signed(dls_icpt * 1e3), len(dls_dt), dt_1mm * 1e3, mm(S(kd, "err")),
              mm(sorted(dser.get("euler", [(0, float("nan"))]))[0][1]),
              mm(sorted(dser.get("euler", [(0, float("nan"))]))[-1][1]),
              sd_dts[0] * 1e3 if sd_dts else float("nan"), sd_dts[-1] * 1e3 if sd_dts else float("nan")))
