@@ -85,7 +85,9 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
 
     const Eigen::AngleAxisd rot_err(k.Rd * R.transpose());  // the held orientation, or R_d(t)
     const double err_rot = rot_err.angle();
-    kin.set_positions(theta);  // back from θ_s: ½θ̇ᵀM(θ)θ̇ at the measured θ, from body velocities
+    // ½θ̇ᵀM(θ)θ̇ at the measured θ, from body velocities: the builder left the data at θ_s, which
+    // is θ itself without noise
+    if (dyn.noise_std > 0) kin.set_positions(theta);
     const double ke_true = kin.kinetic_energy(out);
     const double ke = sc.h_mode == HMode::mass ? ke_true : 0.5 * out.dot(H_fixed * out);
 
