@@ -20,6 +20,7 @@ static_assert(QpExact::kMaxJoints == qp::kMaxJoints);
 using qp::kFree;
 using qp::kLower;
 using qp::kUpper;
+constexpr double kSnap = 100.0;  // a bound violation ≤ kSnap·ftol is rounding at a degenerate vertex
 
 double bound_of(const Problem& p, int i, std::int8_t s) { return s < 0 ? p.lower(i) : p.upper(i); }
 bool locked(const Problem& p, int i) { return !(p.lower(i) < p.upper(i)); }  // ξ⁻ = ξ⁺
@@ -119,7 +120,14 @@ struct Dual {
         if (++count.changes > budget) return false;
         const qp::Mask fr = free & ~(1u << q);
         ++count.solves;
-        if (kkt.solve(fr, xfix, p.rdot.data(), xn, ln) < m) return false;  // the fast exit
+        if (kkt.solve(fr, xfix, p.rdot.data(), xn, ln) < m) {
+          // A violation at rounding level where fixing q leaves J_F rank-deficient: a degenerate
+          // vertex (θ̇_q on its bound up to the subproblem's rounding); q is clamped there, the
+          // final KKT check judges the rest. Else the fast exit.
+          if (!(worst <= kSnap * tol.ftol)) return false;
+          x[q] = xfix[q];
+          break;
+        }
         mun[q] = kkt.mu(q, xn, ln);
         if (!((side == kLower ? mun[q] : -mun[q]) > 0.0)) return false;  // q cannot be reached
         double t = 1.0;

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstdint>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 namespace ikb::qp {
@@ -13,10 +14,11 @@ namespace {
 constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
 
 // The helpers take the size as K > 0 at compile time (unrolled loops) or k at run time (K = 0).
-// In-place Cholesky A = LLᵀ of the leading k × k block (lower triangle read and written); false
-// when a pivot is ≤ tol.
+// In-place Cholesky A = LLᵀ of the leading k × k block (lower triangle read and written) and
+// inv[j] = 1/L_jj (the solves multiply: a division's latency per row is most of a small solve);
+// false when a pivot is ≤ tol.
 template <int K, class M>
-bool cholesky(M& A, int k_, double tol) {
+bool cholesky(M& A, int k_, double tol, double* inv) {
   const int k = K > 0 ? K : std::min(k_, static_cast<int>(std::extent_v<std::remove_cvref_t<M>>));
   #pragma GCC unroll 12
   for (int j = 0; j < k; ++j) {
@@ -26,59 +28,92 @@ bool cholesky(M& A, int k_, double tol) {
     if (!(d > tol)) return false;
     d = std::sqrt(d);
     A[j][j] = d;
-    const double inv = 1.0 / d;
+    const double r = inv[j] = 1.0 / d;
     #pragma GCC unroll 12
     for (int i = j + 1; i < k; ++i) {
       double s = A[i][j];
       #pragma GCC unroll 12
       for (int l = 0; l < j; ++l) s -= A[i][l] * A[j][l];
-      A[i][j] = s * inv;
+      A[i][j] = s * r;
     }
   }
   return true;
 }
 
-// b ← L⁻¹b and b ← L⁻ᵀb for the leading k × k lower triangle L.
+// In-place LDLᵀ of the leading k × k block (lower triangle): unit L below the diagonal, D on it,
+// id[j] = 1/d_j; false when a pivot d_j is ≤ tol (Cholesky's pivots, without its square roots,
+// whose latency is most of a 6 × 6 factorisation).
 template <int K, class M>
-void lower_solve(const M& L, int k_, double* b) {
+bool ldlt(M& A, int k_, double tol, double* id) {
+  const int k = K > 0 ? K : std::min(k_, static_cast<int>(std::extent_v<std::remove_cvref_t<M>>));
+  #pragma GCC unroll 12
+  for (int j = 0; j < k; ++j) {
+    double w[std::extent_v<std::remove_cvref_t<M>>];  // w_l = L_jl d_l
+    double d = A[j][j];
+    #pragma GCC unroll 12
+    for (int l = 0; l < j; ++l) {
+      w[l] = A[j][l] * A[l][l];
+      d -= A[j][l] * w[l];
+    }
+    if (!(d > tol)) return false;
+    A[j][j] = d;
+    const double r = id[j] = 1.0 / d;
+    #pragma GCC unroll 12
+    for (int i = j + 1; i < k; ++i) {
+      double s = A[i][j];
+      #pragma GCC unroll 12
+      for (int l = 0; l < j; ++l) s -= A[i][l] * w[l];
+      A[i][j] = s * r;
+    }
+  }
+  return true;
+}
+
+// b ← L⁻¹b and b ← L⁻ᵀb for the leading k × k lower triangle L, inv = its reciprocal diagonal
+// (nullptr: L has a unit diagonal, LDLᵀ's).
+template <int K, class M>
+void lower_solve(const M& L, const double* inv, int k_, double* b) {
   const int k = K > 0 ? K : std::min(k_, static_cast<int>(std::extent_v<std::remove_cvref_t<M>>));
   #pragma GCC unroll 12
   for (int i = 0; i < k; ++i) {
     double s = b[i];
     #pragma GCC unroll 12
     for (int l = 0; l < i; ++l) s -= L[i][l] * b[l];
-    b[i] = s / L[i][i];
+    b[i] = inv ? s * inv[i] : s;
   }
 }
 template <int K, class M>
-void upper_solve(const M& L, int k_, double* b) {
+void upper_solve(const M& L, const double* inv, int k_, double* b) {
   const int k = K > 0 ? K : std::min(k_, static_cast<int>(std::extent_v<std::remove_cvref_t<M>>));
   #pragma GCC unroll 12
   for (int i = k - 1; i >= 0; --i) {
     double s = b[i];
     #pragma GCC unroll 12
     for (int l = i + 1; l < k; ++l) s -= L[l][i] * b[l];
-    b[i] = s / L[i][i];
+    b[i] = inv ? s * inv[i] : s;
   }
 }
 
-// L ← chol(LLᵀ + σvvᵀ), σ = ±1 (v is overwritten). A downdate fails (false, L garbage) when a
-// pivot would lose more than 8 digits: S then is (nearly) singular and is refactorised.
+// LDLᵀ ← LDLᵀ + σvvᵀ, σ = ±1 (v is overwritten; id = 1/D kept): Gill, Golub, Murray and
+// Saunders' method C1. A downdate fails (false, L and D garbage) when a pivot would lose more
+// than 8 digits: S then is (nearly) singular and is refactorised.
 template <int K>
-bool rank_one(double (&L)[6][6], int m_, double* v, double sigma) {
+bool rank_one(double (&L)[6][6], double* id, int m_, double* v, double sigma) {
   const int m = K > 0 ? K : m_;
+  double a = sigma;
   #pragma GCC unroll 12
-  for (int k = 0; k < m; ++k) {
-    const double l = L[k][k];
-    const double r2 = l * l + sigma * v[k] * v[k];
-    if (!(r2 > 1e-8 * l * l)) return false;
-    const double r = std::sqrt(r2);
-    const double c = r / l, s = v[k] / l;
-    L[k][k] = r;
+  for (int j = 0; j < m; ++j) {
+    const double p = v[j], d = L[j][j];
+    const double dn = d + a * p * p;
+    if (!(dn > 1e-8 * d)) return false;
+    const double idn = 1.0 / dn, b = p * a * idn;
+    a *= d * idn;
+    L[j][j] = dn;
+    id[j] = idn;
     #pragma GCC unroll 12
-    for (int i = k + 1; i < m; ++i) {
-      L[i][k] = (L[i][k] + sigma * s * v[i]) / c;
-      v[i] = c * v[i] - s * L[i][k];
+    for (int i = j + 1; i < m; ++i) {
+      v[i] -= p * L[i][j];
+      L[i][j] += b * v[i];
     }
   }
   return true;
@@ -94,16 +129,19 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
   updates_ = true;
   const double* Jd = p.J.data();  // m × n, column-major: column i at Jd + i·m
   const double* Hd = p.H.data();  // n × n, column-major
-  double probe = 0.0;  // stays 0 unless some input is NaN or ±∞ (∞·0 = NaN)
+  // NaN or ±∞ anywhere: then some v·0 is NaN. Summed per row of J (short independent chains: one
+  // chain over every value would put ~60 dependent adds on the critical path).
+  double z[6] = {}, zl = 0.0, zu = 0.0;
   for (int i = 0; i < n(); ++i) {
     for (int k = 0; k < m(); ++k) {
       const double v = Jd[i * m() + k];
       J_[i][k] = v;
-      probe += v * 0.0;
+      z[k] += v * 0.0;
     }
-    probe += (p.lower(i) + p.upper(i)) * 0.0;
+    zl += p.lower(i) * 0.0;
+    zu += p.upper(i) * 0.0;
   }
-  for (int k = 0; k < m(); ++k) probe += p.rdot(k) * 0.0;
+  for (int k = 0; k < m(); ++k) z[k] += p.rdot(k) * 0.0;
   // Diagonal: the n − 1 runs of n entries between consecutive diagonal entries all ±0 (then
   // finite; the diagonal itself is probed).
   std::uint64_t off = 0;
@@ -111,9 +149,11 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
     for (int k = 1; k <= n(); ++k) off |= std::bit_cast<std::uint64_t>(Hd[c * (n() + 1) + k]);
   diagonal_ = (off & ~kSign) == 0;
   if (diagonal_)
-    for (int i = 0; i < n(); ++i) probe += Hd[i * (n() + 1)] * 0.0;
+    for (int i = 0; i < n(); ++i) zl += Hd[i * (n() + 1)] * 0.0;
   else
-    probe += (p.H.array() * 0.0).sum();
+    zu += (p.H.array() * 0.0).sum();
+  double probe = zl + zu;
+  for (int k = 0; k < m(); ++k) probe += z[k];
   if (!(probe == 0.0)) return Init::non_finite;
   if (diagonal_) {
     for (int i = 0; i < n(); ++i) {
@@ -128,19 +168,14 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
   // Dense H, factorised once per step: H = LLᵀ, Ĵᵀ = L⁻¹Jᵀ, G = JH⁻¹Jᵀ = ĴĴᵀ.
   for (int i = 0; i < n(); ++i)
     for (int j = 0; j < n(); ++j) H_[i][j] = LH_[i][j] = p.H(i, j);
-  if (!cholesky<N>(LH_, n(), 0.0)) return Init::not_convex;
+  if (!cholesky<N>(LH_, n(), 0.0, iLH_)) return Init::not_convex;
   for (int k = 0; k < m(); ++k) {
     double col[kMaxJoints] = {};
     for (int i = 0; i < n(); ++i) col[i] = J_[i][k];
-    lower_solve<N>(LH_, n(), col);
+    lower_solve<N>(LH_, iLH_, n(), col);
     for (int i = 0; i < n(); ++i) Jh_[i][k] = col[i];
   }
-  for (int k = 0; k < m(); ++k)
-    for (int l = 0; l <= k; ++l) {
-      double s = 0.0;
-      for (int i = 0; i < n(); ++i) s += Jh_[i][k] * Jh_[i][l];
-      G_[k][l] = G_[l][k] = s;
-    }
+  gram(~Mask{0}, G_);
   s_scale_ = all_free_scale();
   return Init::ok;
 }
@@ -159,7 +194,21 @@ void Kkt<N, M>::init_identity(const Problem& p) {
   s_scale_ = all_free_scale();
 }
 
-// diag(ĴĴᵀ) = diag(S) with every joint free (both factorisations keep Ĵ in Jh_).
+// Σ ĵᵢĵᵢᵀ over the joints of `free` (lower triangle; both factorisations keep Ĵ in Jh_).
+template <int N, int M>
+void Kkt<N, M>::gram(Mask free, double (&S)[6][6]) const {
+  double T[6][6];  // local: no aliasing with Jh_ in the hot loop
+  std::memset(T, 0, sizeof T[0] * m());
+  for (int i = 0; i < n(); ++i) {
+    if (!(free >> i & 1u)) continue;
+    const double* v = Jh_[i];
+    for (int k = 0; k < m(); ++k)
+      for (int l = 0; l <= k; ++l) T[k][l] += v[k] * v[l];
+  }
+  std::memcpy(S, T, sizeof T[0] * m());  // whole rows: a triangle's loop costs ~9 instructions an entry
+}
+
+// Largest diagonal of ĴĴᵀ (S with every joint free): the rank scale.
 template <int N, int M>
 double Kkt<N, M>::all_free_scale() const {
   double d = 0.0;
@@ -173,18 +222,11 @@ double Kkt<N, M>::all_free_scale() const {
 
 template <int N, int M>
 bool Kkt<N, M>::refactor_diagonal(Mask free) {
-  double S[6][6] = {};  // local: no aliasing with the members in the hot loop
-  for (int i = 0; i < n(); ++i) {
-    if (!(free >> i & 1u)) continue;
-    const double* v = Jh_[i];
-    for (int k = 0; k < m(); ++k)
-      for (int l = 0; l <= k; ++l) S[k][l] += v[k] * v[l];
-  }
-  for (int k = 0; k < m(); ++k)
-    for (int l = 0; l <= k; ++l) S_[k][l] = S[k][l];
   factored_ = free;
   have_factor_ = true;
-  return factor_s(s_scale_);
+  double S[6][6];  // local: no aliasing with the members in the hot loop
+  gram(free, S);
+  return factor_s(S, s_scale_);
 }
 
 template <int N, int M>
@@ -197,7 +239,7 @@ bool Kkt<N, M>::factor_diagonal(Mask free) {
       const int i = __builtin_ctz(diff);
       double v[6];
       for (int k = 0; k < m(); ++k) v[k] = Jh_[i][k];
-      if (rank_one<M>(L_, m(), v, (free & diff) ? 1.0 : -1.0)) {
+      if (rank_one<M>(L_, iL_, m(), v, (free & diff) ? 1.0 : -1.0)) {
         factored_ = free;
         return true;
       }
@@ -206,24 +248,22 @@ bool Kkt<N, M>::factor_diagonal(Mask free) {
   return refactor_diagonal(free);
 }
 
-// chol(S_) into L_; pivoted (rank-revealing) Cholesky S(π,π) = LLᵀ with L m × rank when a pivot
-// falls below kRankTol of the largest diagonal.
+// S = LDLᵀ into L_, iL_; pivoted (rank-revealing) Cholesky S(π,π) = LLᵀ with L m × rank when a
+// pivot falls below kRankTol of the largest diagonal.
 template <int N, int M>
-bool Kkt<N, M>::factor_s(double scale) {
+bool Kkt<N, M>::factor_s(const double (&S)[6][6], double scale) {
   double dmax = scale;
-  for (int k = 0; k < m(); ++k) dmax = std::max(dmax, S_[k][k]);
+  for (int k = 0; k < m(); ++k) dmax = std::max(dmax, S[k][k]);
   double L[6][6];  // local: no aliasing with the members in the hot loop
-  for (int k = 0; k < m(); ++k)
-    for (int l = 0; l <= k; ++l) L[k][l] = S_[k][l];
+  std::memcpy(L, S, sizeof L[0] * m());
   rank_ = m();
-  if (cholesky<M>(L, m(), kRankTol * dmax)) {
-    for (int k = 0; k < m(); ++k)
-      for (int l = 0; l <= k; ++l) L_[k][l] = L[k][l];
+  if (ldlt<M>(L, m(), kRankTol * dmax, iL_)) {
+    std::memcpy(L_, L, sizeof L[0] * m());
     return true;
   }
   for (int k = 0; k < m(); ++k) {
     perm_[k] = k;
-    for (int l = 0; l <= k; ++l) L_[k][l] = L_[l][k] = S_[k][l];
+    for (int l = 0; l <= k; ++l) L_[k][l] = L_[l][k] = S[k][l];
   }
   rank_ = 0;
   for (int j = 0; j < m(); ++j) {
@@ -252,7 +292,7 @@ bool Kkt<N, M>::factor_s(double scale) {
       for (int i = 0; i < m(); ++i) s += L_[i][a] * L_[i][b];
       LtL_[a][b] = s;
     }
-  if (rank_ > 0) cholesky<0>(LtL_, rank_, 0.0);  // LᵀL is SPD: L has a nonzero diagonal
+  if (rank_ > 0) cholesky<0>(LtL_, rank_, 0.0, iLtL_);  // LᵀL is SPD: L has a nonzero diagonal
   return false;
 }
 
@@ -260,8 +300,9 @@ bool Kkt<N, M>::factor_s(double scale) {
 template <int N, int M>
 void Kkt<N, M>::apply_inverse(double* b, double* lam) const {
   if (rank_ == m()) {
-    lower_solve<M>(L_, m(), b);
-    upper_solve<M>(L_, m(), b);
+    lower_solve<M>(L_, nullptr, m(), b);
+    for (int k = 0; k < m(); ++k) b[k] *= iL_[k];
+    upper_solve<M>(L_, nullptr, m(), b);
     for (int k = 0; k < m(); ++k) lam[k] = b[k];
     return;
   }
@@ -273,8 +314,8 @@ void Kkt<N, M>::apply_inverse(double* b, double* lam) const {
     t[a] = s;
   }
   for (int rep = 0; rep < 2; ++rep) {
-    lower_solve<0>(LtL_, rank_, t);
-    upper_solve<0>(LtL_, rank_, t);
+    lower_solve<0>(LtL_, iLtL_, rank_, t);
+    upper_solve<0>(LtL_, iLtL_, rank_, t);
   }
   for (int i = 0; i < m(); ++i) {
     double s = 0.0;
@@ -288,6 +329,7 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
   double b[6];
   if (free == 0) {
     // Nothing free: λ is the least-squares fit of Jᵀλ ≈ Hθ̇, λ = (JJᵀ)⁺JHθ̇.
+    double S[6][6] = {};
     for (int i = 0; i < n(); ++i) x[i] = xfix[i];
     for (int k = 0; k < m(); ++k) {
       double s = 0.0;
@@ -296,11 +338,11 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
       for (int l = 0; l <= k; ++l) {
         double t = 0.0;
         for (int i = 0; i < n(); ++i) t += J_[i][k] * J_[i][l];
-        S_[k][l] = t;
+        S[k][l] = t;
       }
     }
     have_factor_ = false;
-    factor_s(0.0);
+    factor_s(S, 0.0);
     apply_inverse(b, lam);
     return 0;
   }
@@ -328,7 +370,7 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
   int na = 0, aidx[kMaxJoints] = {};
   for (int i = 0; i < n(); ++i)
     if (!(free >> i & 1u)) aidx[na++] = i;
-  double u[kMaxJoints][kMaxJoints], LA[kMaxJoints][kMaxJoints], V[kMaxJoints][6], c[kMaxJoints];
+  double u[kMaxJoints][kMaxJoints], LA[kMaxJoints][kMaxJoints], iLA[kMaxJoints], V[kMaxJoints][6], c[kMaxJoints];
   for (int a = 0; a < na; ++a) {
     const int j = aidx[a];
     for (int i = 0; i < n(); ++i) u[a][i] = 0.0;
@@ -349,23 +391,24 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
     }
     c[a] = xfix[j];
   }
-  cholesky<0>(LA, na, 0.0);  // a principal block of W = H⁻¹ > 0
-  lower_solve<0>(LA, na, c);
+  cholesky<0>(LA, na, 0.0, iLA);  // a principal block of W = H⁻¹ > 0
+  lower_solve<0>(LA, iLA, na, c);
   for (int k = 0; k < m(); ++k) {
     double col[kMaxJoints] = {};
     for (int a = 0; a < na; ++a) col[a] = V[a][k];
-    lower_solve<0>(LA, na, col);
+    lower_solve<0>(LA, iLA, na, col);
     for (int a = 0; a < na; ++a) V[a][k] = col[a];
     for (int a = 0; a < na; ++a) b[k] -= V[a][k] * c[a];
   }
+  double S[6][6] = {};
   for (int k = 0; k < m(); ++k)
     for (int l = 0; l <= k; ++l) {
       double s = G_[k][l];
       for (int a = 0; a < na; ++a) s -= V[a][k] * V[a][l];
-      S_[k][l] = s;
+      S[k][l] = s;
     }
   have_factor_ = false;
-  factor_s(s_scale_);
+  factor_s(S, s_scale_);
   apply_inverse(b, lam);
   double nu[kMaxJoints];
   for (int a = 0; a < na; ++a) {
@@ -373,14 +416,14 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
     for (int k = 0; k < m(); ++k) s -= V[a][k] * lam[k];
     nu[a] = s;
   }
-  upper_solve<0>(LA, na, nu);
+  upper_solve<0>(LA, iLA, na, nu);
   for (int i = 0; i < n(); ++i) {
     double s = 0.0;
     for (int k = 0; k < m(); ++k) s += Jh_[i][k] * lam[k];
     for (int a = 0; a < na; ++a) s += u[a][i] * nu[a];
     x[i] = s;
   }
-  upper_solve<N>(LH_, n(), x);
+  upper_solve<N>(LH_, iLH_, n(), x);
   for (int a = 0; a < na; ++a) x[aidx[a]] = xfix[aidx[a]];
   return rank_;
 }

@@ -9,13 +9,15 @@
 //
 // Factorisations (solvers/src/qp_kkt.cpp):
 //  * diagonal H (the paper's): S = Σ_{i∈F} ĵᵢĵᵢᵀ with ĵᵢ = Jᵢ/√hᵢ computed once per step; the
-//    Cholesky factor of S is kept between calls and, when F gains or loses one joint, updated by
-//    a rank-one update or downdate (O(m²)) instead of refactorised;
+//    factor of S is kept between calls and, when F gains or loses one joint, updated by a
+//    rank-one update or downdate (O(m²)) instead of refactorised;
 //  * dense H (M(θ)): H = LLᵀ, Ĵᵀ = L⁻¹Jᵀ and G = JWJᵀ = ĴĴᵀ (W = H⁻¹) once per step; then
 //    H_FF⁻¹ = W_FF − W_FA W_AA⁻¹ W_AF (block inverse) gives S = G − P_A W_AA⁻¹ P_Aᵀ (P = JW), with
 //    W's columns on A from L (uₐ = L⁻¹eₐ), a k × k Cholesky of W_AA for k = |A| fixed joints
 //    (usually 0-2) and no per-set factorisation of H;
-//  * either way an unpivoted Cholesky of S; a pivot below kRankTol of the largest diagonal of S
+//  * either way an unpivoted LDLᵀ of S (no square roots: their latency, and that of divisions,
+//    is most of a 6 × 6 factorisation; the solves multiply by 1/dₖ); a pivot below kRankTol of
+//    the largest diagonal of S
 //    with every joint free (J_F loses rank; measured against the whole J, so that a free set of
 //    rounding-size columns, e.g. a joint whose axis passes through the point, has rank 0 and not
 //    a full rank at 1e-34) switches to a pivoted Cholesky and the pseudo-inverse (rank reported).
@@ -60,11 +62,12 @@ class Kkt {
  private:
   bool factor_diagonal(Mask free);   // chol(S) for F, by update/downdate of the kept factor
   bool refactor_diagonal(Mask free);
-  // S_ → L_ (pivoted when rank-deficient); false if rank < m. Pivots below kRankTol·scale count
-  // as zero (scale 0: S_'s own largest diagonal).
-  bool factor_s(double scale);
+  // S → L_ (pivoted when rank-deficient); false if rank < m. Pivots below kRankTol·scale count
+  // as zero (scale 0: S's own largest diagonal).
+  bool factor_s(const double (&S)[6][6], double scale);
   void apply_inverse(double* b, double* lam) const;
   double hx(int i, const double* x) const;  // (Hθ̇)ᵢ
+  void gram(Mask free, double (&S)[6][6]) const;  // Σ_{i∈F} ĵᵢĵᵢᵀ
   double all_free_scale() const;
 
   int n_ = 0, m_ = 0;
@@ -75,18 +78,20 @@ class Kkt {
   double ish_[kMaxJoints];      // 1/√hᵢ (diagonal H)
   double H_[kMaxJoints][kMaxJoints];  // H (dense)
   double LH_[kMaxJoints][kMaxJoints];  // Cholesky factor of H (dense)
-  double G_[6][6];              // JH⁻¹Jᵀ (dense)
-  double S_[6][6];              // the last Schur complement (lower triangle)
+  double iLH_[kMaxJoints];     // its reciprocal diagonal
+  double G_[6][6];              // JH⁻¹Jᵀ = ĴĴᵀ (dense; lower triangle)
   double s_scale_ = 0.0;        // largest diagonal of S with every joint free: the rank scale
-  // Cholesky factor of S (lower) and the free set it belongs to; pivoted form when rank < m:
-  // S(π,π) = LLᵀ with L m × rank, and the Cholesky of LᵀL.
+  // S = LDLᵀ (unit L below the diagonal, D on it) and the free set it belongs to; pivoted form
+  // when rank < m: S(π,π) = LLᵀ with L m × rank (Cholesky), and the Cholesky of LᵀL.
   double L_[6][6];
+  double iL_[6];                // 1/dₖ (full rank)
   Mask factored_ = 0;
   bool have_factor_ = false;
   bool updates_ = true;         // rank-one updates allowed
   int rank_ = 0;
   int perm_[6];
   double LtL_[6][6];
+  double iLtL_[6];
 };
 
 extern template class Kkt<7, 3>;
