@@ -1,15 +1,18 @@
-// BM_QpSet/<set>/<solver>: qp-exact and qp-exact-reference (before issue 14) on each set of
-// qp_sets.hpp, side by side in one run. One benchmark iteration = one pass over the set's
-// problems in order, after reset() (so every pass sees the same warm starts; Time/CPU is per
-// pass). Per problem, the fastest of the repetition's passes (steady_clock around each solve,
-// the clock's median overhead subtracted; the minimum filters out preemption on a loaded
-// machine); over the problems: mean_ns, med_ns, p99_ns, p999_ns; non_ok (share of steps not
-// Status::ok); and, from an untimed pass before: kkt (largest KKT residual of eqs. 5, 6, 9 over
-// the ok steps), kkt_fit (the same over the infeasible steps for the compromise's QP, ṙ replaced
-// by the fit Jθ̇), dx_ref (largest |θ̇ − θ̇_reference| over the set), n_differ (problems with
-// |θ̇ − θ̇_reference| > 1e-6), dres_ref (largest relative excess of ‖Jθ̇ − ṙ‖ over the
-// reference's: > 0 where the reference fits ṙ better), solves (mean subproblem solves per step),
-// max_iter (share of steps that ran out of active-set changes).
+// BM_QpSet/<set>: qp-exact and qp-exact-reference (before issue 14) on each set of qp_sets.hpp,
+// side by side in one run. One benchmark iteration = one pass of the reference and one of
+// qp-exact over the set's problems in order, interleaved (this shared machine's speed drifts by
+// up to ±25 % between runs a few seconds apart: interleaving gives both the same machine), each
+// after reset() (every pass sees the same warm starts; Time/CPU is per iteration). Per problem,
+// the fastest of the repetition's passes (steady_clock around each solve, the clock's median
+// overhead subtracted; the minimum filters out preemption; on this VM the clock moves in ~10 ns
+// steps); over the problems: mean_ns, med_ns, p99_ns, p999_ns, ref_med_ns, ref_p99_ns,
+// ref_p999_ns, ratio (med_ns / ref_med_ns), tail (p999_ns / med_ns); non_ok (share of qp-exact's
+// steps not Status::ok); and, from an untimed pass before: kkt (largest KKT residual of eqs. 5,
+// 6, 9 over the ok steps), kkt_fit (the same over the infeasible steps for the compromise's QP,
+// ṙ replaced by the fit Jθ̇), dx_ref (largest |θ̇ − θ̇_reference| over the set), n_differ
+// (problems with |θ̇ − θ̇_reference| > 1e-6), dres_ref (largest relative excess of ‖Jθ̇ − ṙ‖ over
+// the reference's: > 0 where the reference fits ṙ better), solves and ref_solves (mean
+// subproblem solves per step), max_iter (share of steps that ran out of active-set changes).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -31,11 +34,6 @@ const std::vector<QpSet>& qp_sets(const std::string& source_dir) {
   return sets;
 }
 
-std::unique_ptr<Solver> make(const std::string& which) {
-  if (which == "qp-exact-reference") return make_qp_exact_reference();
-  return std::make_unique<QpExact>();
-}
-
 double clock_overhead_ns() {
   std::vector<double> d(1001);
   for (double& v : d) {
@@ -53,8 +51,28 @@ double quantile(std::vector<double>& v, double q) {
   return v[k];
 }
 
-void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std::string& set_name,
-              const std::string& which) {
+// Per-problem best times of one solver over the passes, and its step counts.
+struct Timing {
+  std::unique_ptr<Solver> solver;
+  std::vector<double> best;
+  long long non_ok = 0, steps = 0;
+};
+
+void timed_pass(Timing& t, const std::vector<Problem>& ps, JointVec& qdot, double overhead) {
+  t.solver->solve(ps.back(), qdot);  // untimed: the other solver's pass left the caches cold
+  t.solver->reset();  // every pass sees the same warm starts
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const auto a = Clock::now();
+    const StepResult r = t.solver->solve(ps[i], qdot);
+    const auto b = Clock::now();
+    benchmark::DoNotOptimize(qdot.data());
+    t.best[i] = std::min(t.best[i], std::chrono::duration<double, std::nano>(b - a).count() - overhead);
+    t.non_ok += r.status != Status::ok;
+    ++t.steps;
+  }
+}
+
+void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std::string& set_name) {
   const QpSet* set = nullptr;
   for (const QpSet& s : qp_sets(source_dir))
     if (s.name == set_name) set = &s;
@@ -62,61 +80,58 @@ void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std:
   // untimed pass: accuracy against the KKT conditions and the reference
   double kkt = 0, kkt_fit = 0, dx = 0, dres = 0;
   int differ = 0;
-  long long iters = 0, capped = 0;
+  long long iters = 0, ref_iters = 0, capped = 0;
   {
-    auto solver = make(which);
+    QpExact exact;
     auto ref = make_qp_exact_reference();
-    QpExact* exact = dynamic_cast<QpExact*>(solver.get());
     JointVec x, xr;
     for (const Problem& p : ps) {
-      const StepResult r = solver->solve(p, x);
+      const StepResult r = exact.solve(p, x);
       iters += r.iterations;
       capped += r.status == Status::max_iter;
-      ref->solve(p, xr);
+      ref_iters += ref->solve(p, xr).iterations;
       const double d = (x - xr).cwiseAbs().maxCoeff();
       dx = std::max(dx, d);
       differ += d > 1e-6;
       const double rr = (p.J * xr - p.rdot).norm();
       if (rr > 1e-9) dres = std::max(dres, ((p.J * x - p.rdot).norm() - rr) / rr);
-      if (exact && r.status == Status::ok) kkt = std::max(kkt, test::kkt_residual(p, x, exact->multiplier()));
-      if (exact && r.status == Status::infeasible) {  // the minimum-energy fit: the QP with ṙ := Jθ̇
+      if (r.status == Status::ok) kkt = std::max(kkt, test::kkt_residual(p, x, exact.multiplier()));
+      if (r.status == Status::infeasible) {  // the minimum-energy fit: the QP with ṙ := Jθ̇
         Problem fit = p;
         fit.rdot = p.J * x;
-        kkt_fit = std::max(kkt_fit, test::kkt_residual(fit, x, exact->multiplier()));
+        kkt_fit = std::max(kkt_fit, test::kkt_residual(fit, x, exact.multiplier()));
       }
     }
   }
-  auto solver = make(which);
+  Timing ref{make_qp_exact_reference(), std::vector<double>(ps.size(), 1e300)};
+  Timing now{std::make_unique<QpExact>(), std::vector<double>(ps.size(), 1e300)};
   JointVec qdot = JointVec::Zero(ps.front().dof());
-  std::vector<double> best(ps.size(), 1e300);  // per problem: the fastest of the passes
-  long long non_ok = 0, solves = 0;
   const double overhead = clock_overhead_ns();
-  for (auto _ : state) {
-    solver->reset();  // every pass sees the same warm starts
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      const auto a = Clock::now();
-      const StepResult r = solver->solve(ps[i], qdot);
-      const auto b = Clock::now();
-      benchmark::DoNotOptimize(qdot.data());
-      best[i] = std::min(best[i], std::chrono::duration<double, std::nano>(b - a).count() - overhead);
-      non_ok += r.status != Status::ok;
-      ++solves;
-    }
+  for (auto _ : state) {  // one iteration = a pass of each, interleaved: both see the same machine
+    timed_pass(ref, ps, qdot, overhead);
+    timed_pass(now, ps, qdot, overhead);
   }
-  const double n = static_cast<double>(solves);
+  const double n = static_cast<double>(ps.size());
   double sum = 0;
-  for (double v : best) sum += v;
-  state.counters["mean_ns"] = sum / static_cast<double>(best.size());
-  state.counters["med_ns"] = quantile(best, 0.5);
-  state.counters["p99_ns"] = quantile(best, 0.99);
-  state.counters["p999_ns"] = quantile(best, 0.999);
-  state.counters["non_ok"] = static_cast<double>(non_ok) / n;
+  for (double v : now.best) sum += v;
+  state.counters["mean_ns"] = sum / n;
+  const double med = quantile(now.best, 0.5), ref_med = quantile(ref.best, 0.5);
+  state.counters["med_ns"] = med;
+  state.counters["p99_ns"] = quantile(now.best, 0.99);
+  state.counters["p999_ns"] = quantile(now.best, 0.999);
+  state.counters["ref_med_ns"] = ref_med;
+  state.counters["ref_p99_ns"] = quantile(ref.best, 0.99);
+  state.counters["ref_p999_ns"] = quantile(ref.best, 0.999);
+  state.counters["ratio"] = med / ref_med;
+  state.counters["tail"] = state.counters["p999_ns"] / med;
+  state.counters["non_ok"] = static_cast<double>(now.non_ok) / static_cast<double>(now.steps);
   state.counters["kkt"] = kkt;
   state.counters["kkt_fit"] = kkt_fit;
   state.counters["dx_ref"] = dx;
   state.counters["n_differ"] = differ;
-  state.counters["max_iter"] = static_cast<double>(capped) / static_cast<double>(ps.size());
-  state.counters["solves"] = static_cast<double>(iters) / static_cast<double>(ps.size());
+  state.counters["max_iter"] = static_cast<double>(capped) / n;
+  state.counters["solves"] = static_cast<double>(iters) / n;
+  state.counters["ref_solves"] = static_cast<double>(ref_iters) / n;
   state.counters["dres_ref"] = dres;
   state.counters["scale"] = set->scale;
 }
@@ -126,9 +141,7 @@ void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std:
 void register_qp_set_benchmarks(const std::string& source_dir) {
   for (const char* set : {"paper", "paper-tight", "paper-shuffled", "mass", "mass-tight", "mass-shuffled",
                           "pose", "pose-tight", "pose-shuffled", "infeasible"})
-    for (const char* which : {"qp-exact-reference", "qp-exact"})
-      benchmark::RegisterBenchmark((std::string("BM_QpSet/") + set + "/" + which).c_str(), BM_QpSet,
-                                   source_dir, std::string(set), std::string(which));
+    benchmark::RegisterBenchmark((std::string("BM_QpSet/") + set).c_str(), BM_QpSet, source_dir, std::string(set));
 }
 
 }  // namespace ikb::micro
