@@ -85,12 +85,6 @@ struct Dual {
     return true;
   }
 
-  bool violated() const {
-    for (int i = 0; i < n; ++i)
-      if (st[i] == kFree && (x[i] < p.lower(i) - tol.ftol || x[i] > p.upper(i) + tol.ftol)) return true;
-    return false;
-  }
-
   // KKT residual at the optimum of run(): stationarity on F holds by construction of the
   // subproblem's solution, so the equality, the bounds and the signs of μ on A.
   double residual() const {
@@ -104,7 +98,7 @@ struct Dual {
 
   bool run(int budget, qp::Counters& count) {
     double xn[qp::kMaxJoints], ln[6], mun[qp::kMaxJoints];
-    while (true) {
+    for (bool first = true;; first = false) {
       int q = -1;  // the most violated free bound
       double worst = tol.ftol;
       for (int i = 0; i < n; ++i) {
@@ -113,6 +107,8 @@ struct Dual {
         if (v > worst) worst = v, q = i;
       }
       if (q < 0) return true;
+      // the fast exit: a row of ṙ out of reach inside the box (tested once a bound is violated)
+      if (first && outside_reach(p, n, tol.feas_tol)) return false;
       const std::int8_t side = x[q] < p.lower(q) ? kLower : kUpper;
       mu[q] = 0.0;
       xfix[q] = bound_of(p, q, side);
@@ -198,9 +194,8 @@ StepResult QpExact::solve_sized(const Problem& p, JointVec& qdot) {
     return {in == qp::Kkt<N, M>::Init::non_finite ? Status::diverged : Status::degraded, 0};
   }
   // Tolerances: bound snapping, multiplier sign, consistency of the equality.
-  const double rscale = 1.0 + (m > 0 ? p.rdot.cwiseAbs().maxCoeff() : 0.0);
-  const qp::Tolerances tol{1e-12 * (1.0 + std::max(p.lower.cwiseAbs().maxCoeff(), p.upper.cwiseAbs().maxCoeff())),
-                           0.1 * params_.kkt_tol, 1e-11 * rscale, 1e-11 * rscale};
+  const double rscale = 1.0 + kkt.target_max();
+  const qp::Tolerances tol{1e-12 * (1.0 + kkt.bound_max()), 0.1 * params_.kkt_tol, 1e-11 * rscale, 1e-11 * rscale};
   const int budget = params_.max_iter;
 
   std::int8_t st[qp::kMaxJoints];
@@ -236,8 +231,6 @@ StepResult QpExact::solve_sized(const Problem& p, JointVec& qdot) {
       ok = dual.start();
       ++count.solves;
     }
-    // the fast exit: a row of ṙ out of reach inside the box (tested only when a bound is violated)
-    if (ok && dual.violated() && outside_reach(p, n, tol.feas_tol)) ok = false;
     solved = ok && dual.run(budget, count);
     fallback = !solved;
     if (solved) resid = dual.residual();

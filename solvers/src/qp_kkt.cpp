@@ -127,21 +127,23 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
   m_ = p.task_dim();
   have_factor_ = false;
   updates_ = true;
-  const double* Jd = p.J.data();  // m × n, column-major: column i at Jd + i·m
+  Jd_ = p.J.data();
+  s_scale_ = -1.0;
   const double* Hd = p.H.data();  // n × n, column-major
   // NaN or ±∞ anywhere: then some v·0 is NaN. Summed per row of J (short independent chains: one
   // chain over every value would put ~60 dependent adds on the critical path).
   double z[6] = {}, zl = 0.0, zu = 0.0;
+  bmax_ = rmax_ = 0.0;
   for (int i = 0; i < n(); ++i) {
-    for (int k = 0; k < m(); ++k) {
-      const double v = Jd[i * m() + k];
-      J_[i][k] = v;
-      z[k] += v * 0.0;
-    }
+    for (int k = 0; k < m(); ++k) z[k] += j(i, k) * 0.0;
     zl += p.lower(i) * 0.0;
     zu += p.upper(i) * 0.0;
+    bmax_ = std::max({bmax_, std::abs(p.lower(i)), std::abs(p.upper(i))});
   }
-  for (int k = 0; k < m(); ++k) z[k] += p.rdot(k) * 0.0;
+  for (int k = 0; k < m(); ++k) {
+    z[k] += p.rdot(k) * 0.0;
+    rmax_ = std::max(rmax_, std::abs(p.rdot(k)));
+  }
   // Diagonal: the n − 1 runs of n entries between consecutive diagonal entries all ±0 (then
   // finite; the diagonal itself is probed).
   std::uint64_t off = 0;
@@ -160,9 +162,8 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
       h_[i] = p.H(i, i);
       if (!(h_[i] > 0.0)) return Init::not_convex;
       ish_[i] = 1.0 / std::sqrt(h_[i]);
-      for (int k = 0; k < m(); ++k) Jh_[i][k] = J_[i][k] * ish_[i];
+      for (int k = 0; k < m(); ++k) Jh_[i][k] = j(i, k) * ish_[i];
     }
-    s_scale_ = all_free_scale();
     return Init::ok;
   }
   // Dense H, factorised once per step: H = LLᵀ, Ĵᵀ = L⁻¹Jᵀ, G = JH⁻¹Jᵀ = ĴĴᵀ.
@@ -171,12 +172,11 @@ typename Kkt<N, M>::Init Kkt<N, M>::init(const Problem& p) {
   if (!cholesky<N>(LH_, n(), 0.0, iLH_)) return Init::not_convex;
   for (int k = 0; k < m(); ++k) {
     double col[kMaxJoints] = {};
-    for (int i = 0; i < n(); ++i) col[i] = J_[i][k];
+    for (int i = 0; i < n(); ++i) col[i] = j(i, k);
     lower_solve<N>(LH_, iLH_, n(), col);
     for (int i = 0; i < n(); ++i) Jh_[i][k] = col[i];
   }
   gram(~Mask{0}, G_);
-  s_scale_ = all_free_scale();
   return Init::ok;
 }
 
@@ -187,11 +187,12 @@ void Kkt<N, M>::init_identity(const Problem& p) {
   have_factor_ = false;
   updates_ = false;
   diagonal_ = true;
+  Jd_ = p.J.data();
+  s_scale_ = -1.0;
   for (int i = 0; i < n(); ++i) {
     h_[i] = ish_[i] = 1.0;
-    for (int k = 0; k < m(); ++k) J_[i][k] = Jh_[i][k] = p.J(k, i);
+    for (int k = 0; k < m(); ++k) Jh_[i][k] = j(i, k);
   }
-  s_scale_ = all_free_scale();
 }
 
 // Σ ĵᵢĵᵢᵀ over the joints of `free` (lower triangle; both factorisations keep Ĵ in Jh_).
@@ -208,16 +209,20 @@ void Kkt<N, M>::gram(Mask free, double (&S)[6][6]) const {
   std::memcpy(S, T, sizeof T[0] * m());  // whole rows: a triangle's loop costs ~9 instructions an entry
 }
 
-// Largest diagonal of ĴĴᵀ (S with every joint free): the rank scale.
+// Largest diagonal of ĴĴᵀ (S with every joint free): the rank scale, computed when first needed
+// (with every joint free S's own diagonal is that scale).
 template <int N, int M>
-double Kkt<N, M>::all_free_scale() const {
-  double d = 0.0;
-  for (int k = 0; k < m(); ++k) {
-    double s = 0.0;
-    for (int i = 0; i < n(); ++i) s += Jh_[i][k] * Jh_[i][k];
-    d = std::max(d, s);
+double Kkt<N, M>::rank_scale(Mask free) {
+  if (free == all_free()) return 0.0;
+  if (s_scale_ < 0.0) {
+    s_scale_ = 0.0;
+    for (int k = 0; k < m(); ++k) {
+      double s = 0.0;
+      for (int i = 0; i < n(); ++i) s += Jh_[i][k] * Jh_[i][k];
+      s_scale_ = std::max(s_scale_, s);
+    }
   }
-  return d;
+  return s_scale_;
 }
 
 template <int N, int M>
@@ -226,7 +231,7 @@ bool Kkt<N, M>::refactor_diagonal(Mask free) {
   have_factor_ = true;
   double S[6][6];  // local: no aliasing with the members in the hot loop
   gram(free, S);
-  return factor_s(S, s_scale_);
+  return factor_s(S, rank_scale(free));
 }
 
 template <int N, int M>
@@ -333,11 +338,11 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
     for (int i = 0; i < n(); ++i) x[i] = xfix[i];
     for (int k = 0; k < m(); ++k) {
       double s = 0.0;
-      for (int i = 0; i < n(); ++i) s += J_[i][k] * hx(i, x);
+      for (int i = 0; i < n(); ++i) s += j(i, k) * hx(i, x);
       b[k] = s;
       for (int l = 0; l <= k; ++l) {
         double t = 0.0;
-        for (int i = 0; i < n(); ++i) t += J_[i][k] * J_[i][l];
+        for (int i = 0; i < n(); ++i) t += j(i, k) * j(i, l);
         S[k][l] = t;
       }
     }
@@ -350,7 +355,7 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
   if (diagonal_) {
     for (int i = 0; i < n(); ++i)
       if (!(free >> i & 1u))
-        for (int k = 0; k < m(); ++k) b[k] -= J_[i][k] * xfix[i];
+        for (int k = 0; k < m(); ++k) b[k] -= j(i, k) * xfix[i];
     factor_diagonal(free);
     apply_inverse(b, lam);
     for (int i = 0; i < n(); ++i) {
@@ -408,7 +413,7 @@ int Kkt<N, M>::solve(Mask free, const double* xfix, const double* r, double* x, 
       S[k][l] = s;
     }
   have_factor_ = false;
-  factor_s(S, s_scale_);
+  factor_s(S, rank_scale(free));
   apply_inverse(b, lam);
   double nu[kMaxJoints];
   for (int a = 0; a < na; ++a) {
@@ -439,7 +444,7 @@ double Kkt<N, M>::hx(int i, const double* x) const {
 template <int N, int M>
 double Kkt<N, M>::mu(int i, const double* x, const double* lam) const {
   double g = hx(i, x);
-  for (int k = 0; k < m(); ++k) g -= J_[i][k] * lam[k];
+  for (int k = 0; k < m(); ++k) g -= j(i, k) * lam[k];
   return g;
 }
 
@@ -448,7 +453,7 @@ double Kkt<N, M>::task_residual(const double* x, const double* r) const {
   double worst = 0.0;
   for (int k = 0; k < m(); ++k) {
     double s = -r[k];
-    for (int i = 0; i < n(); ++i) s += J_[i][k] * x[i];
+    for (int i = 0; i < n(); ++i) s += j(i, k) * x[i];
     worst = std::max(worst, std::abs(s));
   }
   return worst;

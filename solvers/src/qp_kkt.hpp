@@ -45,6 +45,9 @@ class Kkt {
   // refactorised: BVLS stops when the free joints' step is zero, so the step must be exact.
   void init_identity(const Problem& p);
   bool diagonal() const { return diagonal_; }
+  // max |ξ±ᵢ| and max |ṙₖ| (init): the scales of qp-exact's tolerances
+  double bound_max() const { return bmax_; }
+  double target_max() const { return rmax_; }
   int n() const { return N > 0 ? N : n_; }
   int m() const { return M > 0 ? M : m_; }
 
@@ -68,11 +71,14 @@ class Kkt {
   void apply_inverse(double* b, double* lam) const;
   double hx(int i, const double* x) const;  // (Hθ̇)ᵢ
   void gram(Mask free, double (&S)[6][6]) const;  // Σ_{i∈F} ĵᵢĵᵢᵀ
-  double all_free_scale() const;
+  double rank_scale(Mask free);
+  Mask all_free() const { return n() >= 32 ? ~Mask{0} : (Mask{1} << n()) - 1; }
+  double j(int i, int k) const { return Jd_[i * m() + k]; }  // J(k, i)
 
   int n_ = 0, m_ = 0;
   bool diagonal_ = true;
-  double J_[kMaxJoints][6];     // Jᵢ (column i of J), contiguous per joint
+  double bmax_ = 0.0, rmax_ = 0.0;
+  const double* Jd_ = nullptr;  // the problem's J (m × n, column-major: column i at Jd_ + i·m)
   double Jh_[kMaxJoints][6];    // ĵᵢ = Jᵢ/√hᵢ (diagonal H) or row i of Ĵᵀ = L⁻¹Jᵀ (dense H)
   double h_[kMaxJoints];        // diagonal of H
   double ish_[kMaxJoints];      // 1/√hᵢ (diagonal H)
@@ -80,7 +86,7 @@ class Kkt {
   double LH_[kMaxJoints][kMaxJoints];  // Cholesky factor of H (dense)
   double iLH_[kMaxJoints];     // its reciprocal diagonal
   double G_[6][6];              // JH⁻¹Jᵀ = ĴĴᵀ (dense; lower triangle)
-  double s_scale_ = 0.0;        // largest diagonal of S with every joint free: the rank scale
+  double s_scale_ = -1.0;       // largest diagonal of S with every joint free: the rank scale (< 0: not yet)
   // S = LDLᵀ (unit L below the diagonal, D on it) and the free set it belongs to; pivoted form
   // when rank < m: S(π,π) = LLᵀ with L m × rank (Cholesky), and the Cholesky of LᵀL.
   double L_[6][6];
