@@ -164,7 +164,8 @@ QpExact::QpExact(const QpExactParams& params) : params_(params) { reset(); }
 void QpExact::reset() {
   active_.fill(kFree);
   active_m_ = active_n_ = -1;
-  warm_failed_ = infeasible_last_ = false;
+  infeasible_last_ = false;
+  warm_worth_ = 1.0;
   lambda_.resize(0);
   changes_ = 0;
 }
@@ -204,13 +205,15 @@ StepResult QpExact::solve_sized(const Problem& p, JointVec& qdot) {
   auto start_from = [&](bool warm) {
     for (int i = 0; i < n; ++i) st[i] = locked(p, i) ? std::int8_t{kLower} : warm ? active_[static_cast<std::size_t>(i)] : std::int8_t{kFree};
   };
-  // Warm start from the previous step's active set, unless the last warm start was not dual
-  // feasible (unrelated consecutive problems): then one cold step first.
-  const bool warm = params_.warm_start && active_m_ == m && active_n_ == n && !warm_failed_;
-  warm_failed_ = false;
+  // Warm start from the previous step's active set while that pays: while at least half of the
+  // recent steps (running average, weight 1/4) that followed a step with a fixed joint ended on
+  // its active set. On a trajectory nearly all do; on unrelated consecutive problems a warm start
+  // is mostly a wasted solve, and the cold start A = ∅ is taken.
+  const bool can_warm = params_.warm_start && active_m_ == m && active_n_ == n;
+  const bool warm = can_warm && warm_worth_ >= 0.5;
   bool solved = false, have_x = false, fallback = false;
   double resid = 0.0;
-  if (warm && infeasible_last_) {
+  if (can_warm && infeasible_last_) {
     // The last step was infeasible: straight to the bounded least squares, from its active set
     // and solution (fixed joints at their bound, free ones where they were, clamped); on a
     // trajectory BVLS then starts next to its optimum.
@@ -226,7 +229,6 @@ StepResult QpExact::solve_sized(const Problem& p, JointVec& qdot) {
     bool any_fixed = false;
     for (int i = 0; i < n; ++i) any_fixed = any_fixed || (st[i] != kFree && !locked(p, i));
     if (!ok && warm && any_fixed) {  // the cold-start fallback
-      warm_failed_ = true;
       start_from(false);
       ok = dual.start();
       ++count.solves;
@@ -256,6 +258,14 @@ StepResult QpExact::solve_sized(const Problem& p, JointVec& qdot) {
   qdot.resize(n);
   for (int i = 0; i < n; ++i) qdot(i) = std::min(std::max(x[i], p.lower(i)), p.upper(i));
   for (int k = 0; k < m; ++k) lambda_(k) = lam[k];
+  if (can_warm) {  // the warm start's worth: did this step end on the last one's active set?
+    bool fixed = false, same = true;
+    for (int i = 0; i < n; ++i) {
+      fixed = fixed || (active_[static_cast<std::size_t>(i)] != kFree && !locked(p, i));
+      same = same && active_[static_cast<std::size_t>(i)] == st[i];
+    }
+    if (fixed) warm_worth_ += 0.25 * ((same ? 1.0 : 0.0) - warm_worth_);  // else warm = cold
+  }
   std::copy(st, st + n, active_.begin());
   active_m_ = m;
   active_n_ = n;

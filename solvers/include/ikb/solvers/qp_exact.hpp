@@ -88,7 +88,7 @@ class QpExact final : public Solver {
   ActiveSet active_{};   // final active set of the last step = warm start of the next one
   int active_m_ = -1;    // task dimension and joint count the active set belongs to (-1: none)
   int active_n_ = -1;
-  bool warm_failed_ = false;  // the last warm start was not dual feasible: start the next cold
+  double warm_worth_ = 1.0;  // running share of steps that ended on the last step's active set
   bool infeasible_last_ = false;  // the last step was infeasible: start the next in BVLS
   std::array<double, kMaxJoints> last_x_{};  // the last step's θ̇ (BVLS start)
   TaskVec lambda_;
