@@ -3,13 +3,13 @@
 // method runs out of its change budget.
 #include "qp_exact_primal.hpp"
 
+#include "qp_dual.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace ikb::qp {
 namespace {
-
-double bound_of(const Problem& p, int i, std::int8_t s) { return s < 0 ? p.lower(i) : p.upper(i); }
 
 void clamp(const Problem& p, int n, double* x) {
   for (int i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], p.lower(i)), p.upper(i));
@@ -178,7 +178,7 @@ bool bounded_least_squares(const Problem& p, K& kkt, K& lsq, const Tolerances& t
 
 template <class K>
 bool subproblem(const Problem& p, K& kkt, const std::int8_t* st, const double* r, double cons_tol,
-                double* x, double* lam, int* rank) {
+                double* x, double* lam) {
   const int n = kkt.n(), m = kkt.m();
   Mask free = 0;
   double xfix[kMaxJoints] = {};
@@ -186,9 +186,7 @@ bool subproblem(const Problem& p, K& kkt, const std::int8_t* st, const double* r
     if (st[i] == kFree) free |= 1u << i;
     else xfix[i] = bound_of(p, i, st[i]);
   }
-  const int rk = kkt.solve(free, xfix, r, x, lam);
-  if (rank) *rank = rk;
-  return (rk == m && free != 0) || kkt.task_residual(x, r) <= cons_tol;
+  return (kkt.solve(free, xfix, r, x, lam) == m && free != 0) || kkt.task_residual(x, r) <= cons_tol;
 }
 
 // The KKT conditions of phase 2 at the subproblem solution (xh, lh) of the working set st: free
@@ -256,33 +254,45 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     const double wtol = 1e-9 * (1.0 + jmax) * (1.0 + rmax);
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < m; ++k) w[i] += p.J(k, i) * rho[k];
-    bool ok = subproblem(p, kkt, st, target, 1e3 * tol.cons_tol, xh, lh);
-    ++count.solves;
-    double t = 0.0;
-    for (int i = 0; i < n && ok; ++i) {
-      ok = std::isfinite(xh[i]);
-      if (!ok || st[i] == kFree || !(p.lower(i) < p.upper(i))) continue;
-      const double sign = st[i] == kLower ? 1.0 : -1.0;  // μ⁻ = μ ≥ 0, μ⁺ = −μ ≥ 0
-      const double now = sign * kkt.mu(i, xh, lh), gain = -sign * w[i];  // sμ(t) = now + t·gain
-      if (now < 0.0 && gain > wtol) t = std::max(t, -now / gain);
-    }
-    // the shift must not act through a rounding-level gradient (it would "certify" anything)
-    for (int i = 0; i < n && ok; ++i) ok = !(std::abs(w[i]) <= wtol) || t * std::abs(w[i]) <= tol.dtol;
-    if (ok) {
-      for (int k = 0; k < m; ++k) lh[k] += t * rho[k];
-      ok = kkt_holds(p, kkt, st, xh, lh, tol, jmax);
-    }
-    // Else the working set we came with, when it is another: warm, it is the last step's final
-    // one, which at a degenerate vertex (the fit's bounds with zero multipliers) keeps such joints
-    // free at their bound; its λ is unique when J_F has full rank. Accepted on the same test.
-    // (Not when it has no fixed joint: a cold start's, whose subproblem the dual start tried.)
-    if (!ok && !std::equal(entry, entry + n, st) && std::any_of(entry, entry + n, [](std::int8_t e) { return e != kFree; })) {
-      int rank = 0;
-      ok = subproblem(p, kkt, entry, target, 1e3 * tol.cons_tol, xh, lh, &rank) && rank == m &&
-           kkt_holds(p, kkt, entry, xh, lh, tol, jmax);
+    auto fast_exit = [&] {
+      bool ok = subproblem(p, kkt, st, target, 1e3 * tol.cons_tol, xh, lh);
       ++count.solves;
-      if (ok) std::copy(entry, entry + n, st);
-    }
+      double t = 0.0;
+      for (int i = 0; i < n && ok; ++i) {
+        ok = std::isfinite(xh[i]);
+        if (!ok || st[i] == kFree || !(p.lower(i) < p.upper(i))) continue;
+        const double sign = st[i] == kLower ? 1.0 : -1.0;  // μ⁻ = μ ≥ 0, μ⁺ = −μ ≥ 0
+        const double now = sign * kkt.mu(i, xh, lh), gain = -sign * w[i];  // sμ(t) = now + t·gain
+        if (now < 0.0 && gain > wtol) t = std::max(t, -now / gain);
+      }
+      // the shift must not act through a rounding-level gradient (it would "certify" anything)
+      for (int i = 0; i < n && ok; ++i) ok = !(std::abs(w[i]) <= wtol) || t * std::abs(w[i]) <= tol.dtol;
+      if (!ok) return false;
+      for (int k = 0; k < m; ++k) lh[k] += t * rho[k];
+      return kkt_holds(p, kkt, st, xh, lh, tol, jmax);
+    };
+    // The dual method on the energy problem itself (ṙ := r*, reachable), with the same
+    // subproblems and rank-one updates as a feasible step, from the working set the step came
+    // with (warm: the last step's final one, which at a degenerate vertex keeps joints with zero
+    // multipliers free at their bound) or from A = ∅. It stops where fixing a bound leaves J_F
+    // rank-deficient, as at most fits on the edge of J(box); it succeeds where the fit's vertex is
+    // degenerate (joints at their bound with zero gradient, e.g. near the stretched start), which
+    // the primal phase 2 steps through one joint at a time.
+    std::int8_t sd[kMaxJoints];
+    auto dual_energy = [&](bool warm) {
+      for (int i = 0; i < n; ++i) sd[i] = locked(p, i) ? std::int8_t{kLower} : warm ? entry[i] : std::int8_t{kFree};
+      Dual<K> dual{p, kkt, tol, n, m, sd, xh, lh, target};
+      ++count.solves;
+      const bool ok = dual.start() && dual.run(budget, count) && dual.residual() <= 10.0 * tol.dtol &&
+                      kkt_holds(p, kkt, sd, xh, lh, tol, jmax);
+      if (ok) std::copy(sd, sd + n, st);
+      return ok;
+    };
+    // The fast exit first, then the dual method from the step's working set when that is another
+    // than BVLS's and fixes a joint (usually the last step's optimum again: one solve), then from
+    // A = ∅, then phase 2.
+    const bool other = !std::equal(entry, entry + n, st) && std::any_of(entry, entry + n, [](std::int8_t e) { return e != kFree; });
+    const bool ok = fast_exit() || (other && dual_energy(true)) || dual_energy(false);
     if (ok) {
       for (int i = 0; i < n; ++i) x[i] = xh[i];
       clamp(p, n, x);
@@ -391,7 +401,7 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
   template PrimalOutcome primal_path(const Problem&, __VA_ARGS__&, __VA_ARGS__&, const Tolerances&, int, Counters&,  \
                                      double*, double*, std::int8_t*);                           \
   template bool subproblem(const Problem&, __VA_ARGS__&, const std::int8_t*, const double*, double, double*, \
-                           double*, int*);
+                           double*);
 IKB_QP_INSTANTIATE(Kkt<7, 3>)
 IKB_QP_INSTANTIATE(Kkt<7, 6>)
 IKB_QP_INSTANTIATE(Kkt<0, 0>)

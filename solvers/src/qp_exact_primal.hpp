@@ -36,9 +36,9 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
                           Counters& count, double* x, double* lam, std::int8_t* st);
 
 // Subproblem of the active set st for target r (fixed joints at their bound); false when S is
-// rank-deficient and J_F θ̇_F = b is not met to cons_tol. rank (optional) = rank of S.
+// rank-deficient and J_F θ̇_F = b is not met to cons_tol.
 template <class K>
 bool subproblem(const Problem& p, K& kkt, const std::int8_t* st, const double* r, double cons_tol,
-                double* x, double* lam, int* rank = nullptr);
+                double* x, double* lam);
 
 }  // namespace ikb::qp

@@ -8,13 +8,15 @@
 //    their bound and the free ones F solve  min ½θ̇ᵀHθ̇  s.t.  J_F θ̇_F = ṙ − J_A θ̇_A  through the
 //    Schur complement S = J_F H_FF⁻¹ J_Fᵀ (m × m), which gives θ̇, the equality's multiplier λ and
 //    the bound multipliers μ = Hθ̇ − Jᵀλ on A (μ⁻ = μ at ξ⁻, μ⁺ = −μ at ξ⁺, both ≥ 0 at the
-//    optimum). Diagonal H (the paper's): S = Σ_F JᵢJᵢᵀ/hᵢ, its Cholesky factor updated by a
+//    optimum). Diagonal H (the paper's): S = Σ_F JᵢJᵢᵀ/hᵢ, its LDLᵀ factor updated by a
 //    rank-one update or downdate when one joint enters or leaves A. Dense H (M(θ)): H is
 //    factorised once per step (W = H⁻¹), then S = JWJᵀ − P_A W_AA⁻¹ P_Aᵀ (P = JW) needs only a
 //    |A| × |A| Cholesky per active set.
 //  * Dual active-set method (Goldfarb and Idnani, with the equality in every subproblem): from a
 //    dual-feasible active set (the previous step's when its multipliers still have the right
-//    signs, else the cold start A = ∅: a wrong warm start would cost more than it saves), fix the
+//    signs, else the cold start A = ∅; and A = ∅ at once while fewer than half of the recent
+//    steps ended on their predecessor's active set: on unrelated consecutive problems a warm
+//    start would cost more than it saves), fix the
 //    most violated free bound; when that makes a multiplier of A change sign before the bound is
 //    reached, step to the sign change (the subproblem is affine in the fixed value), free that
 //    joint and go on. On a smooth trajectory the first subproblem already satisfies the KKT
@@ -34,9 +36,11 @@
 // documented compromise is the bounded least-squares fit of ṙ, and among all such fits (they
 // share the same Jθ̇ = r*) the one of minimum ½θ̇ᵀHθ̇: phase 2 run with r* = Jθ̇ of phase 1.
 // Phase 2's fast exit: the energy subproblem of phase 1's active set, accepted when its KKT
-// conditions hold with the multiplier λ + tρ (ρ = ṙ − r*; qp_exact_primal.cpp), else the same test
-// on the working set the step came with (warm: the last step's final set), so that a warm
-// infeasible step usually costs one or two subproblem solves. Joints whose column of J is at
+// conditions hold with the multiplier λ + tρ (ρ = ṙ − r*; qp_exact_primal.cpp), else the dual
+// method on the energy problem (ṙ := r*) from the working set the step came with (warm: the last
+// step's final set), else from A = ∅, so that a warm infeasible step usually costs one or two
+// subproblem solves; the primal phase 2 only where the dual method meets a rank-deficient free
+// set. Joints whose column of J is at
 // rounding size do not change the fit: phase 1 keeps them free and still, the energy subproblem
 // sets them. Status::infeasible. θ̇ is always inside ξ±.
 //
