@@ -1,8 +1,9 @@
 // BM_QpSet/<set>: qp-exact and qp-exact-reference (before issue 14) on each set of qp_sets.hpp,
-// side by side in one run. One benchmark iteration = one pass of the reference and one of
-// qp-exact over the set's problems in order, interleaved (this shared machine's speed drifts by
-// up to ±25 % between runs a few seconds apart: interleaving gives both the same machine), each
-// after reset() (every pass sees the same warm starts; Time/CPU is per iteration). Per problem,
+// side by side in one run. One benchmark iteration = two passes of the reference and two of
+// qp-exact over the set's problems in order, the first of each untimed (timed_pass), interleaved
+// (this shared machine's speed drifts by up to ±25 % between runs a few seconds apart:
+// interleaving gives both the same machine), each after reset() (every pass sees the same warm
+// starts; Time/CPU is per iteration). Per problem,
 // the fastest of the repetition's passes (steady_clock around each solve, the clock's median
 // overhead subtracted; the minimum filters out preemption; on this VM the clock moves in ~10 ns
 // steps); over the problems: mean_ns, med_ns, p99_ns, p999_ns, ref_med_ns, ref_p99_ns,
@@ -58,17 +59,22 @@ struct Timing {
   long long non_ok = 0, steps = 0;
 };
 
+// An untimed pass, then a timed one: the timed pass finds the caches and branch predictors as the
+// solver's own last pass left them (as when the two ran as separate benchmarks), not as the other
+// solver's pass did (which made the first steps of a pass 2-4x slower).
 void timed_pass(Timing& t, const std::vector<Problem>& ps, JointVec& qdot, double overhead) {
-  t.solver->solve(ps.back(), qdot);  // untimed: the other solver's pass left the caches cold
-  t.solver->reset();  // every pass sees the same warm starts
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const auto a = Clock::now();
-    const StepResult r = t.solver->solve(ps[i], qdot);
-    const auto b = Clock::now();
-    benchmark::DoNotOptimize(qdot.data());
-    t.best[i] = std::min(t.best[i], std::chrono::duration<double, std::nano>(b - a).count() - overhead);
-    t.non_ok += r.status != Status::ok;
-    ++t.steps;
+  for (const bool timed : {false, true}) {
+    t.solver->reset();  // every pass sees the same warm starts
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const auto a = Clock::now();
+      const StepResult r = t.solver->solve(ps[i], qdot);
+      const auto b = Clock::now();
+      benchmark::DoNotOptimize(qdot.data());
+      if (!timed) continue;
+      t.best[i] = std::min(t.best[i], std::chrono::duration<double, std::nano>(b - a).count() - overhead);
+      t.non_ok += r.status != Status::ok;
+      ++t.steps;
+    }
   }
 }
 
