@@ -161,7 +161,10 @@ def interrupt_fresh(d, args, sig, name="out", delay=0.3):
     check(debris(d, name) == [] and not (d / name).exists(), f"left {debris(d, name)}")
 
 
-def sweep_file(d, duration=20, ks=(0.1, 0.2, 0.3, 0.4, 0.5, 0.6)):
+# 120 s cases take ~0.2-0.3 s each: the tests that interrupt a sweep mid-way (or start a second one
+# beside it) need it still running when they act; at 20 s (~40 ms a case since the sweeps got
+# faster) a loaded machine sometimes saw it finish first.
+def sweep_file(d, duration=120, ks=(0.1, 0.2, 0.3, 0.4, 0.5, 0.6)):
     w = d / "w.yaml"
     w.write_text(f"scenario: {ROOT}/scenarios/figure8.yaml\nduration: {duration}\ngrid:\n"
                  f"  trajectory.k: [{', '.join(map(str, ks))}]\n  solver: [qp-pdnn, dls]\n")
