@@ -34,7 +34,7 @@ std::vector<QpSet> build_qp_sets(const std::string& source_dir, int steps = 2000
 // side-by-side timing and for building the sets.
 std::unique_ptr<Solver> make_qp_exact_reference(const QpExactParams& params = {});
 
-// BM_QpSet/<set>/<solver> (qp_bench.cpp).
+// BM_QpSet/<set> (qp_bench.cpp).
 void register_qp_set_benchmarks(const std::string& source_dir);
 
 }  // namespace ikb::micro
