@@ -14,50 +14,27 @@ namespace {
 constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
 
 // The helpers take the size as K > 0 at compile time (unrolled loops) or k at run time (K = 0).
-// In-place Cholesky A = LLᵀ of the leading k × k block (lower triangle read and written) and
-// inv[j] = 1/L_jj (the solves multiply: a division's latency per row is most of a small solve);
-// false when a pivot is ≤ tol.
-template <int K, class M>
-bool cholesky(M& A, int k_, double tol, double* inv) {
+// In-place factorisation of the leading k × k block of A (lower triangle read and written):
+// Cholesky A = LLᵀ, or (kLdlt) LDLᵀ with unit L below the diagonal and D on it, which has the
+// same pivots without Cholesky's square roots (their latency, and a division's, is most of a
+// 6 × 6 factorisation). inv[j] = 1/L_jj or 1/d_j (the solves multiply). False when a pivot is
+// ≤ tol.
+template <int K, bool kLdlt, class M>
+bool factorise(M& A, int k_, double tol, double* inv) {
   const int k = K > 0 ? K : std::min(k_, static_cast<int>(std::extent_v<std::remove_cvref_t<M>>));
   #pragma GCC unroll 12
   for (int j = 0; j < k; ++j) {
-    double d = A[j][j];
-    #pragma GCC unroll 12
-    for (int l = 0; l < j; ++l) d -= A[j][l] * A[j][l];
-    if (!(d > tol)) return false;
-    d = std::sqrt(d);
-    A[j][j] = d;
-    const double r = inv[j] = 1.0 / d;
-    #pragma GCC unroll 12
-    for (int i = j + 1; i < k; ++i) {
-      double s = A[i][j];
-      #pragma GCC unroll 12
-      for (int l = 0; l < j; ++l) s -= A[i][l] * A[j][l];
-      A[i][j] = s * r;
-    }
-  }
-  return true;
-}
-
-// In-place LDLᵀ of the leading k × k block (lower triangle): unit L below the diagonal, D on it,
-// id[j] = 1/d_j; false when a pivot d_j is ≤ tol (Cholesky's pivots, without its square roots,
-// whose latency is most of a 6 × 6 factorisation).
-template <int K, class M>
-bool ldlt(M& A, int k_, double tol, double* id) {
-  const int k = K > 0 ? K : std::min(k_, static_cast<int>(std::extent_v<std::remove_cvref_t<M>>));
-  #pragma GCC unroll 12
-  for (int j = 0; j < k; ++j) {
-    double w[std::extent_v<std::remove_cvref_t<M>>];  // w_l = L_jl d_l
+    double w[std::extent_v<std::remove_cvref_t<M>>];  // w_l = L_jl (Cholesky) or L_jl d_l
     double d = A[j][j];
     #pragma GCC unroll 12
     for (int l = 0; l < j; ++l) {
-      w[l] = A[j][l] * A[l][l];
+      w[l] = kLdlt ? A[j][l] * A[l][l] : A[j][l];
       d -= A[j][l] * w[l];
     }
     if (!(d > tol)) return false;
+    if (!kLdlt) d = std::sqrt(d);
     A[j][j] = d;
-    const double r = id[j] = 1.0 / d;
+    const double r = inv[j] = 1.0 / d;
     #pragma GCC unroll 12
     for (int i = j + 1; i < k; ++i) {
       double s = A[i][j];
@@ -68,6 +45,10 @@ bool ldlt(M& A, int k_, double tol, double* id) {
   }
   return true;
 }
+template <int K, class M>
+bool cholesky(M& A, int k, double tol, double* inv) { return factorise<K, false>(A, k, tol, inv); }
+template <int K, class M>
+bool ldlt(M& A, int k, double tol, double* inv) { return factorise<K, true>(A, k, tol, inv); }
 
 // b ← L⁻¹b and b ← L⁻ᵀb for the leading k × k lower triangle L, inv = its reciprocal diagonal
 // (nullptr: L has a unit diagonal, LDLᵀ's).
