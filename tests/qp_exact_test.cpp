@@ -175,6 +175,35 @@ TEST(QpExact, WarmStartGivesTheColdSolutionInFewerIterations) {
   }
 }
 
+// Unrelated consecutive problems (issue 14's shuffled sets): a warm start from the last problem's
+// active set is mostly a wasted solve, and qp-exact stops taking them while they do not pay: it
+// needs no more subproblem solves than a solver that never warms up (and the same solutions);
+// the sequence of the test above keeps its warm starts (one solve a step).
+TEST(QpExact, WarmStartsStopWhileTheyDoNotPay) {
+  std::mt19937_64 rng(14);
+  for (int m : {3, 6}) {
+    QpExactParams cold_params;
+    cold_params.warm_start = false;
+    QpExact adaptive, cold(cold_params);
+    long adaptive_solves = 0, cold_solves = 0;
+    int with_active = 0;
+    const int steps = 400;
+    for (int s = 0; s < steps; ++s) {
+      const Problem p = test::random_problem(rng, m, 0.6);
+      JointVec xa(kLwrDof), xc(kLwrDof);
+      const StepResult ra = adaptive.solve(p, xa);
+      const StepResult rc = cold.solve(p, xc);
+      ASSERT_EQ(ra.status, Status::ok) << "m " << m << " step " << s;
+      ASSERT_LT((xa - xc).cwiseAbs().maxCoeff(), 1e-9) << "m " << m << " step " << s;
+      adaptive_solves += ra.iterations;
+      cold_solves += rc.iterations;
+      with_active += has_active_bound(p, xa);
+    }
+    EXPECT_GT(with_active, steps / 4) << "m " << m;  // warm starts have something to carry
+    EXPECT_LE(adaptive_solves, cold_solves + steps / 50) << "m " << m << ": " << adaptive_solves << " vs " << cold_solves;
+  }
+}
+
 TEST(QpExact, InfeasibleTaskGivesTheBoundedLeastSquaresFit) {
   std::mt19937_64 rng(17);
   QpExact solver;

@@ -24,6 +24,7 @@ using qp::kFree;
 using qp::kLower;
 using qp::kUpper;
 using qp::locked;
+
 // KKT residual of eqs. 5, 6, 9 at (θ̇, λ) with the active set: equality, bounds, stationarity
 // on the free joints, sign of μ± on the fixed ones.
 template <class K>
