@@ -7,10 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "ikb/runner/scenario.hpp"
+#include "ikb/sim/robot_model.hpp"
 #include "ikb/solvers/qp_exact.hpp"
 #include "ikb/solvers/qp_pdnn.hpp"
+#include "problem_recorder.hpp"
 #include "test_problems.hpp"
 
 namespace ikb {
@@ -227,6 +231,52 @@ TEST(QpExact, InfeasibleTaskGivesTheBoundedLeastSquaresFit) {
     }
   }
   EXPECT_EQ(checked, 40);
+}
+
+// A singular J (rank 2: the stretched arm) with ṙ partly outside its range: the fit's residual is
+// orthogonal to range J, so no joint's gradient holds it at a bound, and the minimum-energy fit
+// is the energy QP with ṙ := r*; the brute force agrees.
+TEST(QpExact, InfeasibleStepsAtASingularJacobianGetTheMinimumEnergyFit) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  for (int trial = 0; trial < 20; ++trial) {
+    Problem p = test::random_problem(rng, 3, 0.5);
+    p.J.row(2) = 0.5 * p.J.row(0) - 2.0 * p.J.row(1);  // rank 2
+    p.rdot(2) += u(rng) * (std::abs(p.rdot(2)) + 1.0);  // off range J: infeasible for every box
+    JointVec x(kLwrDof);
+    QpExact solver;
+    ASSERT_EQ(solver.solve(p, x).status, Status::infeasible) << "trial " << trial;
+    ASSERT_TRUE(inside(p, x));
+    const JointVec ref = brute_force_fit(p);
+    EXPECT_NEAR((p.J * x - p.rdot).norm(), (p.J * ref - p.rdot).norm(), 1e-8) << "trial " << trial;
+    EXPECT_LT((x - ref).cwiseAbs().maxCoeff(), 1e-8) << "trial " << trial << "\n x   " << x.transpose()
+                                                     << "\n ref " << ref.transpose();
+  }
+}
+
+// The figure-eight's first steps with ξ± × 0.05 (issue 14's infeasible set): the arm leaves the
+// stretched start, the fit's vertex is degenerate and changes from step to step. The dual method
+// on the energy problem takes each in at most 8 subproblem solves (without it the primal phase 2
+// needs 18 at t = 12 ms: checked), and every step is the minimum-energy fit (KKT of the QP with
+// ṙ := Jθ̇).
+TEST(QpExact, InfeasibleStepsNearTheStretchedStartStayCheap) {
+  const Scenario sc = load_scenario(std::string(IKB_SOURCE_DIR) + "/scenarios/figure8.yaml");
+  const RobotModel model(sc.model);
+  QpExact solver;
+  int worst = 0;
+  for (const micro::RecordedStep& s : micro::record_figure_eight(sc, model, 40)) {
+    Problem p = s.problem;
+    p.lower *= 0.05;
+    p.upper *= 0.05;
+    JointVec x;
+    const StepResult r = solver.solve(p, x);
+    ASSERT_EQ(r.status, Status::infeasible) << "t " << s.t;
+    Problem fit = p;
+    fit.rdot = p.J * x;
+    EXPECT_LE(test::kkt_residual(fit, x, solver.multiplier()), 1e-10) << "t " << s.t;
+    worst = std::max(worst, r.iterations);
+  }
+  EXPECT_LE(worst, 8);
 }
 
 // A joint whose column of J is at rounding size (the LWR's joint 7 when the point lies on its
