@@ -17,10 +17,10 @@
 //    (usually 0-2) and no per-set factorisation of H;
 //  * either way an unpivoted LDLᵀ of S (no square roots: their latency, and that of divisions,
 //    is most of a 6 × 6 factorisation; the solves multiply by 1/dₖ); a pivot below kRankTol of
-//    the largest diagonal of S
-//    with every joint free (J_F loses rank; measured against the whole J, so that a free set of
-//    rounding-size columns, e.g. a joint whose axis passes through the point, has rank 0 and not
-//    a full rank at 1e-34) switches to a pivoted Cholesky and the pseudo-inverse (rank reported).
+//    the largest diagonal of S with every joint free (J_F loses rank; measured against the
+//    whole J, so that a free set of rounding-size columns, e.g. a joint whose axis passes
+//    through the point, has rank 0 and not a full rank at 1e-34) switches to a pivoted Cholesky
+//    and the pseudo-inverse (rank reported).
 // No heap: fixed-capacity storage for n ≤ kMaxJoints, m ≤ kMaxTask.
 #include <cstdint>
 
@@ -63,7 +63,7 @@ class Kkt {
   double task_residual(const double* x, const double* r) const;
 
  private:
-  bool factor_diagonal(Mask free);   // chol(S) for F, by update/downdate of the kept factor
+  bool factor_diagonal(Mask free);   // LDLᵀ of S for F, by update/downdate of the kept factor
   bool refactor_diagonal(Mask free);
   // S → L_ (pivoted when rank-deficient); false if rank < m. Pivots below kRankTol·scale count
   // as zero (scale 0: S's own largest diagonal).
@@ -77,7 +77,7 @@ class Kkt {
 
   int n_ = 0, m_ = 0;
   bool diagonal_ = true;
-  double bmax_ = 0.0, rmax_ = 0.0;
+  double bmax_ = 0.0, rmax_ = 0.0;  // max |ξ±ᵢ|, max |ṙₖ|
   const double* Jd_ = nullptr;  // the problem's J (m × n, column-major: column i at Jd_ + i·m)
   double Jh_[kMaxJoints][6];    // ĵᵢ = Jᵢ/√hᵢ (diagonal H) or row i of Ĵᵀ = L⁻¹Jᵀ (dense H)
   double h_[kMaxJoints];        // diagonal of H
@@ -86,7 +86,7 @@ class Kkt {
   double LH_[kMaxJoints][kMaxJoints];  // Cholesky factor of H (dense)
   double iLH_[kMaxJoints];     // its reciprocal diagonal
   double G_[6][6];              // JH⁻¹Jᵀ = ĴĴᵀ (dense; lower triangle)
-  double s_scale_ = -1.0;       // largest diagonal of S with every joint free: the rank scale (< 0: not yet)
+  double s_scale_ = -1.0;       // largest diagonal of S with every joint free (< 0: not yet)
   // S = LDLᵀ (unit L below the diagonal, D on it) and the free set it belongs to; pivoted form
   // when rank < m: S(π,π) = LLᵀ with L m × rank (Cholesky), and the Cholesky of LᵀL.
   double L_[6][6];
