@@ -140,40 +140,57 @@ TEST(QpExact, RunTimeSizePathMeetsTheKktConditions) {
   EXPECT_GE(with_active, 200);  // the bounds are exercised
 }
 
+// Solves `steps` problems next(s) with `solver` and, beside it, with a qp-exact that never warms
+// up: both ok, the same θ̇ (to tol), the solver's KKT residual ≤ 1e-10 (stops at the first
+// failure). Returns both solve counts and the steps with an active bound.
+struct BesideCold {
+  long solves = 0, cold_solves = 0;
+  int with_active = 0;
+};
+template <class Next>
+BesideCold solve_beside_cold(QpExact& solver, int steps, double tol, Next next) {
+  QpExactParams cold_params;
+  cold_params.warm_start = false;
+  QpExact cold(cold_params);
+  BesideCold out;
+  for (int s = 0; s < steps && !::testing::Test::HasFailure(); ++s) {
+    const Problem p = next(s);
+    JointVec x(kLwrDof), xc(kLwrDof);
+    const StepResult r = solver.solve(p, x), rc = cold.solve(p, xc);
+    EXPECT_EQ(r.status, Status::ok) << "step " << s;
+    EXPECT_EQ(rc.status, Status::ok) << "step " << s;
+    EXPECT_LT((x - xc).cwiseAbs().maxCoeff(), tol) << "step " << s;
+    EXPECT_LE(test::kkt_residual(p, x, solver.multiplier()), 1e-10) << "step " << s;
+    out.solves += r.iterations;
+    out.cold_solves += rc.iterations;
+    out.with_active += has_active_bound(p, x);
+  }
+  return out;
+}
+
 TEST(QpExact, WarmStartGivesTheColdSolutionInFewerIterations) {
   std::mt19937_64 rng(99);
   for (int m : {3, 6}) {
+    SCOPED_TRACE("m " + std::to_string(m));
     Problem base = test::random_problem(rng, m, 1.0);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     TaskJacobian dJ(m, kLwrDof);
     for (int r = 0; r < m; ++r)
       for (int c = 0; c < kLwrDof; ++c) dJ(r, c) = u(rng);
     JointVec star = 0.98 * (base.lower + base.upper) / 2 + 0.49 * (base.upper - base.lower);
-    QpExactParams cold_params;
-    cold_params.warm_start = false;
-    QpExact warm, cold(cold_params);
-    long warm_iters = 0, cold_iters = 0;
-    int steps_with_active = 0;
+    QpExact warm;
     const int steps = 300;
-    for (int s = 0; s < steps; ++s) {
+    const BesideCold r = solve_beside_cold(warm, steps, 1e-10, [&](int s) {
       const double t = 1e-3 * s;  // slowly varying: J, ṙ change by ~1e-3 per step
       Problem p = base;
       p.J = base.J + t * dJ;
       p.rdot = p.J * (star * (1.0 - 0.3 * t));
-      JointVec xw(kLwrDof), xc(kLwrDof);
-      const StepResult rw = warm.solve(p, xw);
-      const StepResult rc = cold.solve(p, xc);
-      ASSERT_EQ(rw.status, Status::ok) << "step " << s;
-      ASSERT_EQ(rc.status, Status::ok) << "step " << s;
-      ASSERT_LT((xw - xc).cwiseAbs().maxCoeff(), 1e-10) << "step " << s;
-      ASSERT_LE(test::kkt_residual(p, xw, warm.multiplier()), 1e-10);
-      warm_iters += rw.iterations;
-      cold_iters += rc.iterations;
-      steps_with_active += has_active_bound(p, xw);
-    }
-    EXPECT_GT(steps_with_active, steps / 2) << "m " << m;  // the sequence has active bounds
-    EXPECT_LT(warm_iters, cold_iters) << "m " << m;
-    EXPECT_LT(warm_iters, 2 * steps) << "m " << m;  // mostly one subproblem per step
+      return p;
+    });
+    ASSERT_FALSE(::testing::Test::HasFailure());
+    EXPECT_GT(r.with_active, steps / 2);  // the sequence has active bounds
+    EXPECT_LT(r.solves, r.cold_solves);
+    EXPECT_LT(r.solves, 2 * steps);  // mostly one subproblem per step
     warm.reset();
     for (int i = 0; i < kLwrDof; ++i) EXPECT_EQ(warm.active_set()[i], QpExact::kFree);
   }
@@ -186,25 +203,14 @@ TEST(QpExact, WarmStartGivesTheColdSolutionInFewerIterations) {
 TEST(QpExact, WarmStartsStopWhileTheyDoNotPay) {
   std::mt19937_64 rng(14);
   for (int m : {3, 6}) {
-    QpExactParams cold_params;
-    cold_params.warm_start = false;
-    QpExact adaptive, cold(cold_params);
-    long adaptive_solves = 0, cold_solves = 0;
-    int with_active = 0;
+    SCOPED_TRACE("m " + std::to_string(m));
+    QpExact adaptive;
     const int steps = 400;
-    for (int s = 0; s < steps; ++s) {
-      const Problem p = test::random_problem(rng, m, 0.6);
-      JointVec xa(kLwrDof), xc(kLwrDof);
-      const StepResult ra = adaptive.solve(p, xa);
-      const StepResult rc = cold.solve(p, xc);
-      ASSERT_EQ(ra.status, Status::ok) << "m " << m << " step " << s;
-      ASSERT_LT((xa - xc).cwiseAbs().maxCoeff(), 1e-9) << "m " << m << " step " << s;
-      adaptive_solves += ra.iterations;
-      cold_solves += rc.iterations;
-      with_active += has_active_bound(p, xa);
-    }
-    EXPECT_GT(with_active, steps / 4) << "m " << m;  // warm starts have something to carry
-    EXPECT_LE(adaptive_solves, cold_solves + steps / 50) << "m " << m << ": " << adaptive_solves << " vs " << cold_solves;
+    const BesideCold r =
+        solve_beside_cold(adaptive, steps, 1e-9, [&](int) { return test::random_problem(rng, m, 0.6); });
+    ASSERT_FALSE(::testing::Test::HasFailure());
+    EXPECT_GT(r.with_active, steps / 4);  // warm starts have something to carry
+    EXPECT_LE(r.solves, r.cold_solves + steps / 50) << r.solves << " vs " << r.cold_solves;
   }
 }
 
