@@ -262,14 +262,15 @@ TEST(QpExact, InfeasibleStepsAtASingularJacobianGetTheMinimumEnergyFit) {
 
 // The figure-eight's first steps with ξ± × 0.05 (issue 14's infeasible set): the arm leaves the
 // stretched start, the fit's vertex is degenerate and changes from step to step. The dual method
-// on the energy problem takes each in at most 8 subproblem solves (without it the primal phase 2
-// needs 18 at t = 12 ms: checked), and every step is the minimum-energy fit (KKT of the QP with
-// ṙ := Jθ̇).
+// on the energy problem takes each in at most 5 subproblem solves (without it the primal phase 2
+// needs 18 at t = 12 ms: checked), 86 in all (122 before BVLS started joints next to a bound on
+// it and the dual starts went before the fast exit on a near-singular fit), and every step is the
+// minimum-energy fit (KKT of the QP with ṙ := Jθ̇).
 TEST(QpExact, InfeasibleStepsNearTheStretchedStartStayCheap) {
   const Scenario sc = load_scenario(std::string(IKB_SOURCE_DIR) + "/scenarios/figure8.yaml");
   const RobotModel model(sc.model);
   QpExact solver;
-  int worst = 0;
+  int worst = 0, total = 0;
   for (const micro::RecordedStep& s : micro::record_figure_eight(sc, model, 40)) {
     Problem p = s.problem;
     p.lower *= 0.05;
@@ -281,8 +282,10 @@ TEST(QpExact, InfeasibleStepsNearTheStretchedStartStayCheap) {
     fit.rdot = p.J * x;
     EXPECT_LE(test::kkt_residual(fit, x, solver.multiplier()), 1e-10) << "t " << s.t;
     worst = std::max(worst, r.iterations);
+    total += r.iterations;
   }
-  EXPECT_LE(worst, 8);
+  EXPECT_LE(worst, 5);
+  EXPECT_LE(total, 90);
 }
 
 // A joint whose column of J is at rounding size (the LWR's joint 7 when the point lies on its

@@ -11,6 +11,8 @@
 namespace ikb::qp {
 namespace {
 
+constexpr double kStartSnap = 1e-6;  // BVLS start: distance to a bound, relative to the box width
+
 void clamp(const Problem& p, int n, double* x) {
   for (int i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], p.lower(i)), p.upper(i));
 }
@@ -91,8 +93,15 @@ bool bounded_least_squares(const Problem& p, K& kkt, K& lsq, const Tolerances& t
   // not change the fit: it stays free where it is and takes no step (else the pseudo-inverse's
   // rounding drives it onto a bound, and phase 2 needs ~10 changes to bring it back).
   const Mask inert = inert_joints(p, n);
-  for (int i = 0; i < n; ++i)
-    st[i] = inert >> i & 1u ? kFree : x[i] <= p.lower(i) ? kLower : x[i] >= p.upper(i) ? kUpper : kFree;
+  // A joint within kStartSnap of its box width from a bound starts on it: the last step left it
+  // there and the bound has since moved by ~1e-10; started free, BVLS's first steps would push it
+  // out at once (a step of ~1e-11 per solve: steps 2-12 of the recorded infeasible set, 2 solves).
+  // BVLS frees it again if the fit pulls it inwards.
+  for (int i = 0; i < n; ++i) {
+    const double near = kStartSnap * (p.upper(i) - p.lower(i));
+    st[i] = inert >> i & 1u ? kFree : x[i] <= p.lower(i) + near ? kLower : x[i] >= p.upper(i) - near ? kUpper : kFree;
+    if (st[i] != kFree) x[i] = bound_of(p, i, st[i]);
+  }
   std::uint32_t tried = 0;  // joints freed without progress since the last step (Stark-Parker)
   int just_freed = -1;
   const double* rdot = p.rdot.data();
@@ -280,7 +289,12 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     // the primal phase 2 steps through one joint at a time.
     std::int8_t sd[kMaxJoints];
     auto dual_energy = [&](bool warm) {
-      for (int i = 0; i < n; ++i) sd[i] = locked(p, i) ? std::int8_t{kLower} : warm ? entry[i] : std::int8_t{kFree};
+      int nfree = 0;
+      for (int i = 0; i < n; ++i) {
+        sd[i] = locked(p, i) ? std::int8_t{kLower} : warm ? entry[i] : std::int8_t{kFree};
+        nfree += sd[i] == kFree;
+      }
+      if (nfree < m) return false;  // rank J_F < m: the start's subproblem would fail, skip its solve
       Dual<K> dual{p, kkt, tol, n, m, sd, xh, lh, target};
       ++count.solves;
       const bool ok = dual.start() && dual.run(budget, count) && dual.residual() <= 10.0 * tol.dtol &&
@@ -290,9 +304,15 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     };
     // The fast exit first, then the dual method from the step's working set when that is another
     // than BVLS's and fixes a joint (usually the last step's optimum again: one solve), then from
-    // A = ∅, then phase 2.
+    // A = ∅, then phase 2. When a free joint keeps a gradient above wtol, BVLS stopped on a nearly
+    // rank-deficient J_F (its solve truncated a σ ~1e-7): the certificate's shift t would act
+    // through that gradient and the fast exit fails, so the dual starts go first (on the recorded
+    // infeasible set: steps 1-12 one solve fewer, the cold first step 5 → 4, none more).
     const bool other = !std::equal(entry, entry + n, st) && std::any_of(entry, entry + n, [](std::int8_t e) { return e != kFree; });
-    const bool ok = fast_exit() || (other && dual_energy(true)) || dual_energy(false);
+    bool illcond = false;  // a free joint with a gradient: BVLS's J_F is near-singular
+    for (int i = 0; i < n; ++i) illcond |= st[i] == kFree && std::abs(w[i]) > wtol;
+    const bool ok = illcond ? (other && dual_energy(true)) || dual_energy(false) || fast_exit()
+                            : fast_exit() || (other && dual_energy(true)) || dual_energy(false);
     if (ok) {
       for (int i = 0; i < n; ++i) x[i] = xh[i];
       clamp(p, n, x);

@@ -38,11 +38,12 @@
 // Phase 2's fast exit: the energy subproblem of phase 1's active set, accepted when its KKT
 // conditions hold with the multiplier λ + tρ (ρ = ṙ − r*; qp_exact_primal.cpp), else the dual
 // method on the energy problem (ṙ := r*) from the working set the step came with (warm: the last
-// step's final set), else from A = ∅, so that a warm infeasible step usually costs one or two
-// subproblem solves; the primal phase 2 only where the dual method meets a rank-deficient free
-// set. Joints whose column of J is at
-// rounding size do not change the fit: phase 1 keeps them free and still, the energy subproblem
-// sets them. Status::infeasible. θ̇ is always inside ξ±.
+// step's final set), else from A = ∅ (the two dual starts first when phase 1 stopped on a nearly
+// singular J_F, where the certificate fails), so that a warm infeasible step usually costs one or
+// two subproblem solves; the primal phase 2 only where the dual method meets a rank-deficient
+// free set. Joints whose column of J is at rounding size do not change the fit: phase 1 keeps
+// them free and still, the energy subproblem sets them. Status::infeasible. θ̇ is always inside
+// ξ±.
 //
 // Status: ok (KKT residual ≤ kkt_tol), infeasible (the compromise above), max_iter (both budgets
 // exhausted: the fallback's current iterate is returned, feasible in phase 2, the best bounded
