@@ -49,7 +49,9 @@ TEST(ContractProblems, AreDrawnInTheOrderWritten) {
     const Eigen::Vector3d w = pose ? Eigen::Vector3d(0.05 * contract::gaussian3(b)) : Eigen::Vector3d::Zero();
     EXPECT_EQ(p.theta, q) << "draw " << i;
     EXPECT_EQ(Eigen::Vector3d(p.rdot.head<3>()), v) << "draw " << i;
-    if (pose) EXPECT_EQ(Eigen::Vector3d(p.rdot.tail<3>()), w) << "draw " << i;
+    if (pose) {
+      EXPECT_EQ(Eigen::Vector3d(p.rdot.tail<3>()), w) << "draw " << i;
+    }
   }
 }
 

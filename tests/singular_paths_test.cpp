@@ -191,7 +191,9 @@ TEST(WristScenario, TheExactSolutionCrossesTheWristAlignment) {
     EXPECT_EQ(crossings, 2);
     EXPECT_LT(closest, 2e-4);  // one step's motion of the joint
     EXPECT_LT(sigma_min, 0.5 * sigma_start);
-    if (robot == "ur5e") EXPECT_LT(sigma_min, 1e-3);
+    if (robot == "ur5e") {
+      EXPECT_LT(sigma_min, 1e-3);
+    }
     EXPECT_LT(r.summary.metric("max_rotation_error_rad"), robot == "ur5e" ? 0.02 : 1e-3);
   }
 }

@@ -23,7 +23,7 @@ bool is_sweep_file(const std::string& name) {
   return false;
 }
 
-bool is_temp(const std::string& name) { return name.rfind(".tmp-", 0) == 0 || name.size() > 4 && name.ends_with(".tmp"); }
+bool is_temp(const std::string& name) { return name.rfind(".tmp-", 0) == 0 || (name.size() > 4 && name.ends_with(".tmp")); }
 
 }  // namespace
 
