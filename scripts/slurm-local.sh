@@ -6,7 +6,7 @@
 #   bash scripts/slurm-local.sh start DIR   # DIR must not exist; prints `export SLURM_CONF=DIR/slurm.conf`
 #   bash scripts/slurm-local.sh stop DIR    # stops the daemons it started there (pid files), removes DIR
 # Needs root (SlurmUser=root; munged runs as the munge user). Use the printed SLURM_CONF for
-# sbatch, squeue and sacct.
+# sbatch, squeue and sacct. Ports: two free ones, or IKB_SLURMCTLD_PORT and IKB_SLURMD_PORT.
 set -euo pipefail
 
 usage() { echo "usage: $0 start|stop DIR" >&2; exit 2; }
@@ -47,6 +47,15 @@ start() {
   for _ in $(seq 50); do [[ -s "$dir/munge/munged.pid" ]] && break; sleep 0.1; done
   cp "$dir/munge/munged.pid" "$dir/munged.pid"
   host=$(hostname -s)
+  # Two free TCP ports unless given (a second cluster on this machine, e.g. another checkout's
+  # test run, must not meet the first one's daemons on Slurm's default 6817/6818).
+  local ports
+  ports=$(python3 -c 'import socket
+s = [socket.socket() for _ in range(2)]
+for x in s: x.bind(("", 0))
+print(*(x.getsockname()[1] for x in s))')
+  read -r ctld_port slurmd_port <<<"$ports"
+  ctld_port=${IKB_SLURMCTLD_PORT:-$ctld_port} slurmd_port=${IKB_SLURMD_PORT:-$slurmd_port}
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=ikblocal
 SlurmctldHost=$host
@@ -71,8 +80,8 @@ SlurmctldPidFile=$dir/slurmctld.pid
 SlurmdPidFile=$dir/slurmd.pid
 SlurmctldLogFile=$dir/slurmctld.log
 SlurmdLogFile=$dir/slurmd.log
-SlurmctldPort=${IKB_SLURMCTLD_PORT:-6817}
-SlurmdPort=${IKB_SLURMD_PORT:-6818}
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 MinJobAge=300
 NodeName=$host CPUs=$(nproc) State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP
