@@ -261,8 +261,11 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     // a gradient below wtol is rounding (e.g. a joint whose axis passes through the point): it
     // cannot fix a sign
     const double wtol = 1e-9 * (1.0 + jmax) * (1.0 + rmax);
-    for (int i = 0; i < n; ++i)
+    bool illcond = false;  // a free joint with a gradient: BVLS's J_F is nearly singular
+    for (int i = 0; i < n; ++i) {
       for (int k = 0; k < m; ++k) w[i] += p.J(k, i) * rho[k];
+      illcond |= st[i] == kFree && std::abs(w[i]) > wtol;
+    }
     auto fast_exit = [&] {
       bool ok = subproblem(p, kkt, st, target, 1e3 * tol.cons_tol, xh, lh);
       ++count.solves;
@@ -289,12 +292,7 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     // the primal phase 2 steps through one joint at a time.
     std::int8_t sd[kMaxJoints];
     auto dual_energy = [&](bool warm) {
-      int nfree = 0;
-      for (int i = 0; i < n; ++i) {
-        sd[i] = locked(p, i) ? std::int8_t{kLower} : warm ? entry[i] : std::int8_t{kFree};
-        nfree += sd[i] == kFree;
-      }
-      if (nfree < m) return false;  // rank J_F < m: the start's subproblem would fail, skip its solve
+      for (int i = 0; i < n; ++i) sd[i] = locked(p, i) ? std::int8_t{kLower} : warm ? entry[i] : std::int8_t{kFree};
       Dual<K> dual{p, kkt, tol, n, m, sd, xh, lh, target};
       ++count.solves;
       const bool ok = dual.start() && dual.run(budget, count) && dual.residual() <= 10.0 * tol.dtol &&
@@ -308,11 +306,21 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     // rank-deficient J_F (its solve truncated a σ ~1e-7): the certificate's shift t would act
     // through that gradient and the fast exit fails, so the dual starts go first (on the recorded
     // infeasible set: steps 1-12 one solve fewer, the cold first step 5 → 4, none more).
+    // A dual start with fewer than m free joints has a rank-deficient subproblem for sure: not
+    // tried. (dual_energy is called from one place per start: with four call sites GCC outlined
+    // it, and an infeasible step cost ~550 instructions more, callgrind on BM_QpSet/infeasible.)
     const bool other = !std::equal(entry, entry + n, st) && std::any_of(entry, entry + n, [](std::int8_t e) { return e != kFree; });
-    bool illcond = false;  // a free joint with a gradient: BVLS's J_F is near-singular
-    for (int i = 0; i < n; ++i) illcond |= st[i] == kFree && std::abs(w[i]) > wtol;
-    const bool ok = illcond ? (other && dual_energy(true)) || dual_energy(false) || fast_exit()
-                            : fast_exit() || (other && dual_energy(true)) || dual_energy(false);
+    bool ok = !illcond && fast_exit();
+    if (!ok) {
+      int free_warm = 0, free_cold = 0;
+      for (int i = 0; i < n; ++i) {
+        free_cold += !locked(p, i);
+        free_warm += !locked(p, i) && entry[i] == kFree;
+      }
+      if (other && free_warm >= m) ok = dual_energy(true);
+      if (!ok && free_cold >= m) ok = dual_energy(false);
+      if (!ok && illcond) ok = fast_exit();
+    }
     if (ok) {
       for (int i = 0; i < n; ++i) x[i] = xh[i];
       clamp(p, n, x);
