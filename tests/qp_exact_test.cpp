@@ -288,31 +288,6 @@ TEST(QpExact, InfeasibleStepsNearTheStretchedStartStayCheap) {
   EXPECT_LE(total, 90);
 }
 
-// Further along the same infeasible path (t = 675 ms) BVLS fixes a joint with zero gradient and
-// the fast exit's certificate fails; the last step's working set leaves fewer than m joints free.
-// The face start (the joints with a gradient on the bound it points to, the weakest freed) takes
-// two solves there where the dual method from A = ∅ takes four: no step of the first 700 takes
-// more than 5 solves (7 without the face start), each the minimum-energy fit.
-TEST(QpExact, InfeasibleStepsOffTheFitsFaceStartTheDualMethodOnIt) {
-  const Scenario sc = load_scenario(std::string(IKB_SOURCE_DIR) + "/scenarios/figure8.yaml");
-  const RobotModel model(sc.model);
-  QpExact solver;
-  int worst = 0;
-  for (const micro::RecordedStep& s : micro::record_figure_eight(sc, model, 700)) {
-    Problem p = s.problem;
-    p.lower *= 0.05;
-    p.upper *= 0.05;
-    JointVec x;
-    const StepResult r = solver.solve(p, x);
-    ASSERT_EQ(r.status, Status::infeasible) << "t " << s.t;
-    Problem fit = p;
-    fit.rdot = p.J * x;
-    ASSERT_LE(test::kkt_residual(fit, x, solver.multiplier()), 1e-10) << "t " << s.t;
-    worst = std::max(worst, r.iterations);
-  }
-  EXPECT_LE(worst, 5);
-}
-
 // A joint whose column of J is at rounding size (the LWR's joint 7 when the point lies on its
 // axis) does not change the fit: warm infeasible steps keep it free at its minimum-energy value
 // (0 for diagonal H) and take the fast exit, two subproblem solves at most, with the same θ̇ as

@@ -266,7 +266,7 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
       for (int k = 0; k < m; ++k) w[i] += p.J(k, i) * rho[k];
       illcond |= st[i] == kFree && std::abs(w[i]) > wtol;
     }
-    auto fast_exit = [&]() __attribute__((always_inline)) {
+    auto fast_exit = [&] {
       bool ok = subproblem(p, kkt, st, target, 1e3 * tol.cons_tol, xh, lh);
       ++count.solves;
       double t = 0.0;
@@ -286,13 +286,13 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     // The dual method on the energy problem itself (ṙ := r*, reachable), with the same
     // subproblems and rank-one updates as a feasible step, from the working set the step came
     // with (warm: the last step's final one, which at a degenerate vertex keeps joints with zero
-    // multipliers free at their bound), from the fit's face or from A = ∅. It stops where fixing
-    // a bound leaves J_F rank-deficient, as at most fits on the edge of J(box); it succeeds where
-    // the fit's vertex is degenerate (joints at their bound with zero gradient, e.g. near the
-    // stretched start), which the primal phase 2 steps through one joint at a time.
+    // multipliers free at their bound) or from A = ∅. It stops where fixing a bound leaves J_F
+    // rank-deficient, as at most fits on the edge of J(box); it succeeds where the fit's vertex is
+    // degenerate (joints at their bound with zero gradient, e.g. near the stretched start), which
+    // the primal phase 2 steps through one joint at a time.
     std::int8_t sd[kMaxJoints];
-    auto dual_energy = [&](const std::int8_t* from) {
-      for (int i = 0; i < n; ++i) sd[i] = locked(p, i) ? std::int8_t{kLower} : from[i];
+    auto dual_energy = [&](bool warm) {
+      for (int i = 0; i < n; ++i) sd[i] = locked(p, i) ? std::int8_t{kLower} : warm ? entry[i] : std::int8_t{kFree};
       Dual<K> dual{p, kkt, tol, n, m, sd, xh, lh, target};
       ++count.solves;
       const bool ok = dual.start() && dual.run(budget, count) && dual.residual() <= 10.0 * tol.dtol &&
@@ -302,43 +302,23 @@ PrimalOutcome primal_path(const Problem& p, K& kkt, K& lsq, const Tolerances& to
     };
     // The fast exit first, then the dual method from the step's working set when that is another
     // than BVLS's and fixes a joint (usually the last step's optimum again: one solve), then from
-    // the fit's face (below), then from A = ∅, then phase 2. When a free joint keeps a gradient
-    // above wtol, BVLS stopped on a nearly rank-deficient J_F (its solve truncated a σ ~1e-7):
-    // the certificate's shift t would act through that gradient and the fast exit fails, so the
-    // dual starts go first (on the recorded infeasible set: steps 1-12 one solve fewer, the cold
-    // first step 5 → 4, none more). A dual start with fewer than m free joints has a
-    // rank-deficient subproblem for sure: not tried.
-    // The face start: r* is the point of J(box) nearest to ṙ, so ρᵀ(r − r*) ≤ 0 on J(box), and
-    // every θ̇ in the box with Jθ̇ = r* maximises wᵀθ̇ = ρᵀJθ̇: θ̇ᵢ sits on the bound wᵢ points to
-    // wherever wᵢ ≠ 0. The start fixes those joints there, except the one with the smallest |wᵢ|:
-    // the others' columns are orthogonal to ρ, so with all of them fixed J_F would lack rank. Not
-    // tried when BVLS's fit is ill-conditioned (its small gradients are then the truncation's).
-    // On the recorded infeasible set it takes step 675 from 7 to 5 solves (none more).
-    // (dual_energy is called from one place and fast_exit is inlined: outlined by GCC, either
-    // costs an infeasible step 80-550 instructions, callgrind on BM_QpSet/infeasible.)
+    // A = ∅, then phase 2. When a free joint keeps a gradient above wtol, BVLS stopped on a nearly
+    // rank-deficient J_F (its solve truncated a σ ~1e-7): the certificate's shift t would act
+    // through that gradient and the fast exit fails, so the dual starts go first (on the recorded
+    // infeasible set: steps 1-12 one solve fewer, the cold first step 5 → 4, none more).
+    // A dual start with fewer than m free joints has a rank-deficient subproblem for sure: not
+    // tried. (dual_energy is called from one place per start: with four call sites GCC outlined
+    // it, and an infeasible step cost ~550 instructions more, callgrind on BM_QpSet/infeasible.)
     const bool other = !std::equal(entry, entry + n, st) && std::any_of(entry, entry + n, [](std::int8_t e) { return e != kFree; });
     bool ok = !illcond && fast_exit();
     if (!ok) {
-      auto free_count = [&](const std::int8_t* from) {
-        int c = 0;
-        for (int i = 0; i < n; ++i) c += !locked(p, i) && from[i] == kFree;
-        return c;
-      };
-      std::int8_t face[kMaxJoints], cold[kMaxJoints] = {};
-      const std::int8_t* starts[3];
-      int n_starts = 0;
-      if (other && free_count(entry) >= m) starts[n_starts++] = entry;
-      if (!illcond) {
-        int weakest = -1;
-        for (int i = 0; i < n; ++i) {
-          face[i] = std::abs(w[i]) > wtol ? (w[i] > 0.0 ? kUpper : kLower) : kFree;
-          if (face[i] != kFree && !locked(p, i) && (weakest < 0 || std::abs(w[i]) < std::abs(w[weakest]))) weakest = i;
-        }
-        if (weakest >= 0) face[weakest] = kFree;
-        if (free_count(face) >= m && !std::equal(face, face + n, entry)) starts[n_starts++] = face;
+      int free_warm = 0, free_cold = 0;
+      for (int i = 0; i < n; ++i) {
+        free_cold += !locked(p, i);
+        free_warm += !locked(p, i) && entry[i] == kFree;
       }
-      if (free_count(cold) >= m) starts[n_starts++] = cold;
-      for (int s = 0; s < n_starts && !ok; ++s) ok = dual_energy(starts[s]);
+      if (other && free_warm >= m) ok = dual_energy(true);
+      if (!ok && free_cold >= m) ok = dual_energy(false);
       if (!ok && illcond) ok = fast_exit();
     }
     if (ok) {
