@@ -1,6 +1,6 @@
 # ikb::sim — the thin MuJoCo layer: model, per-run data, kinematics, Jacobians, inertia.
 add_library(ikb_sim src/arm_reach.cpp src/chain_kinematics.cpp src/model_cache.cpp src/robot_model.cpp src/robot_data.cpp
-  src/urdf_robot.cpp)
+  src/urdf_robot.cpp src/model_chain.cpp)
 add_library(ikb::sim ALIAS ikb_sim)
 target_include_directories(ikb_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -24,6 +24,7 @@ add_executable(ikb_tests
   robots_test.cpp
   kdl_peers_test.cpp
   urdf_robot_test.cpp
+  pose_reaching_test.cpp
   singular_paths_test.cpp)
 target_include_directories(ikb_tests SYSTEM PRIVATE
   ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})

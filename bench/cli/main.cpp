@@ -39,8 +39,9 @@ int run_command(const RunOptions& o) {
   ikb::Scenario sc = ikb::load_scenario(o.scenario);
   if (!o.solvers.empty()) {
     for (const auto& s : o.solvers)
-      if (!ikb::is_solver(s))
-        throw ikb::InputError("--solver: unknown solver '" + s + "'; valid: " + ikb::solver_names());
+      if (sc.task == ikb::Task::pose_reaching ? !ikb::is_pose_reaching_solver(s) : !ikb::is_solver(s))
+        throw ikb::InputError("--solver: unknown solver '" + s + "'; valid: " +
+                              (sc.task == ikb::Task::pose_reaching ? ikb::pose_reaching_solver_names() : ikb::solver_names()));
     sc.solvers = o.solvers;
     sc.validate();
   }
@@ -59,10 +60,18 @@ int run_command(const RunOptions& o) {
     rows.push_back(r.summary);
   }
   pub.commit();
-  const std::string orientation = sc.orientation ? " + orientation (" + sc.orientation_params.describe() + ")" : "";
-  std::printf("scenario %s (%s): %s (%s)%s, period %g s, T = %g s, dt = %g s -> %s/\n", sc.name.c_str(),
-              sc.file.c_str(), sc.trajectory_type.c_str(), sc.trajectory_params.describe().c_str(),
-              orientation.c_str(), sc.trajectory->period(), sc.duration, sc.dt, out.string().c_str());
+  if (sc.task == ikb::Task::pose_reaching) {
+    const ikb::PoseReachingSettings& p = sc.pose_reaching;
+    std::printf("scenario %s (%s): pose reaching, %d queries (seed %llu), tolerance %g m, %g rad (%s), time limit "
+                "%g s -> %s/\n", sc.name.c_str(), sc.file.c_str(), p.samples, static_cast<unsigned long long>(p.seed),
+                p.tolerance.position, p.tolerance.orientation, p.tolerance.per_axis ? "per axis" : "norm",
+                p.time_limit_s, out.string().c_str());
+  } else {
+    const std::string orientation = sc.orientation ? " + orientation (" + sc.orientation_params.describe() + ")" : "";
+    std::printf("scenario %s (%s): %s (%s)%s, period %g s, T = %g s, dt = %g s -> %s/\n", sc.name.c_str(),
+                sc.file.c_str(), sc.trajectory_type.c_str(), sc.trajectory_params.describe().c_str(),
+                orientation.c_str(), sc.trajectory->period(), sc.duration, sc.dt, out.string().c_str());
+  }
   std::fputs(ikb::comparison_table(rows).c_str(), stdout);
   return 0;
 }

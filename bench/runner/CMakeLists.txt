@@ -11,6 +11,7 @@ add_library(ikb_runner
   src/plugins.cpp
   src/registry.cpp
   src/run.cpp
+  src/run_pose_reaching.cpp
   src/run_checks.cpp
   src/run_dynamic.cpp
   src/scenario.cpp

@@ -1,7 +1,7 @@
 # ikb::kdl_peers — Orocos KDL's velocity IK solvers (kdl-pinv, kdl-wdls, kdl-nso) behind
 # ikb::Solver, on a chain built from the URDF by kdl_parser. The find_package calls for
 # orocos_kdl, kdl_parser and urdfdom are in the top-level CMakeLists.txt (tests use them too).
-add_library(ikb_kdl_peers src/kdl_peers.cpp)
+add_library(ikb_kdl_peers src/kdl_peers.cpp src/kdl_position.cpp)
 add_library(ikb::kdl_peers ALIAS ikb_kdl_peers)
 target_include_directories(ikb_kdl_peers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -114,7 +114,19 @@ std::string case_canonical_text(const Scenario& s, const std::string& solver) {
   line(out, "mu_p", s.mu_p);
   line(out, "H", s.h_mode == HMode::mass ? std::string("mass") : std::string("diagonal"));
   line(out, "H.diagonal", s.H_diagonal);
-  line(out, "task", s.task == Task::pose ? "pose" : "position");
+  line(out, "task", s.task == Task::pose ? "pose" : s.task == Task::pose_reaching ? "pose_reaching" : "position");
+  if (s.task == Task::pose_reaching) {
+    const PoseReachingSettings& p = s.pose_reaching;
+    line(out, "pose_reaching.samples", static_cast<double>(p.samples));
+    line(out, "pose_reaching.seed", std::to_string(p.seed));
+    line(out, "pose_reaching.tolerance", std::string(p.tolerance.per_axis ? "per_axis " : "norm ") +
+                                             number_text(p.tolerance.position) + " " + number_text(p.tolerance.orientation));
+    line(out, "pose_reaching.time_limit_s", p.time_limit_s);
+    line(out, "pose_reaching.max_iterations", static_cast<double>(p.max_iterations));
+    line(out, "pose_reaching.seed_posture", std::to_string(static_cast<int>(p.seed_posture)));
+    line(out, "pose_reaching.driver", number_text(p.driver.dt) + " " + number_text(p.driver.gain) + " " +
+                                          number_text(p.driver.step_cap));
+  }
   line(out, "level", s.level == Level::acceleration ? "acceleration" : "velocity");
   const AccelerationSettings& a = s.acceleration;
   line(out, "acceleration.kp", a.kp);
@@ -128,10 +140,11 @@ std::string case_canonical_text(const Scenario& s, const std::string& solver) {
   line(out, "dynamic.delay_steps", static_cast<double>(s.dynamic.delay_steps));
   line(out, "dynamic.substeps", static_cast<double>(s.dynamic.substeps));
   line(out, "seed", std::to_string(s.seed));
-  const SolverEntry& entry = solver_entry(solver);
+  const PositionSolverEntry* position = find_position_solver(solver);
+  const std::string section = position ? position->section_name() : solver_entry(solver).section_name();
   line(out, "solver", solver);
   if (const std::string origin = plugin_origin(solver); !origin.empty()) line(out, "solver.plugin", origin);
-  line(out, ("solver_params." + entry.section_name()).c_str(), s.params_for(entry).describe());
+  line(out, ("solver_params." + section).c_str(), s.params_for(section).describe());
   return out;
 }
 

@@ -70,7 +70,7 @@ class CountRows final : public MetricAccumulator {
 class TimeInStatus final : public MetricAccumulator {
  public:
   TimeInStatus(Status status, double dt) : status_(status), dt_(dt) {}
-  void add(const StepSample& s) override { n_ += s.status == status_; }
+  void add(const StepSample& s) override { n_ += !s.query && s.status == status_; }
   double value() const override { return static_cast<double>(n_) * dt_; }
 
  private:
@@ -229,6 +229,102 @@ class DivergenceField final : public MetricAccumulator {
   bool any_ = false;
 };
 
+// A statistic over the queries of a pose-reaching run (NaN without queries).
+class QueryStat final : public MetricAccumulator {
+ public:
+  enum What { count, rate, mean_time, mean_time_solved, median_time, p99_time, iterations, restarts,
+              max_position_solved, max_orientation_solved, unverified };
+  QueryStat(What w, const MetricContext& c) : w_(w) {
+    if (w == median_time || w == p99_time) solved_times_.reserve(static_cast<std::size_t>(c.queries));
+  }
+  void add(const StepSample& s) override {
+    if (!s.query) return;
+    const QuerySample& q = *s.query;
+    ++n_;
+    time_ += q.time_s;
+    iterations_ += q.iterations;
+    restarts_ += q.restarts;
+    unverified_ += q.claimed && !q.solved;
+    if (!q.solved) return;
+    ++solved_;
+    max_position_ = std::max(max_position_, q.position_error);
+    max_orientation_ = std::max(max_orientation_, q.orientation_error);
+    if (w_ == median_time || w_ == p99_time) solved_times_.push_back(q.time_s);
+  }
+  double value() const override {
+    if (!n_) return kNaN;
+    const double n = static_cast<double>(n_), solved = static_cast<double>(solved_);
+    switch (w_) {
+      case count: return n;
+      case rate: return solved / n;
+      case mean_time: return time_ / n;
+      case mean_time_solved: return solved_ ? time_ / solved : kNaN;
+      case median_time: return quantile(0.5);
+      case p99_time: return quantile(0.99);
+      case iterations: return static_cast<double>(iterations_) / n;
+      case restarts: return static_cast<double>(restarts_) / n;
+      case max_position_solved: return solved_ ? max_position_ : kNaN;
+      case max_orientation_solved: return solved_ ? max_orientation_ : kNaN;
+      case unverified: return static_cast<double>(unverified_);
+    }
+    return kNaN;
+  }
+
+ private:
+  // The sample at floor(p (N − 1)) of the solved queries' times in order (NaN without any).
+  double quantile(double p) const {
+    if (solved_times_.empty()) return kNaN;
+    std::vector<double> sorted = solved_times_;
+    const auto at = sorted.begin() + static_cast<std::ptrdiff_t>(p * static_cast<double>(sorted.size() - 1));
+    std::nth_element(sorted.begin(), at, sorted.end());
+    return *at;
+  }
+  What w_;
+  long long n_ = 0, solved_ = 0, iterations_ = 0, restarts_ = 0, unverified_ = 0;
+  double time_ = 0, max_position_ = 0, max_orientation_ = 0;
+  std::vector<double> solved_times_;
+};
+
+// The pose-reaching metrics. Every one but the query count depends on the wall-time limit per
+// query, hence on the machine: they go to sweep_timing.csv, not sweep.csv.
+void add_pose_reaching_metrics(std::vector<MetricEntry>& t) {
+  using Q = QueryStat;
+  struct Def {
+    const char* key;
+    const char* unit;
+    const char* description;
+    Q::What what;
+    const char* column;
+    double scale;
+    const char* format;
+  };
+  const Def defs[] = {
+      {"pose_queries", "", "pose reaching: queries run", Q::count, "", 1, ""},
+      {"solve_rate", "", "pose reaching: share of the queries reached (FK within the tolerance, joints within the limits, checked by the runner)", Q::rate, "solved[%]", 100, "%9.2f"},
+      {"mean_query_time_s", "s", "pose reaching: mean wall time over all queries (a failure counts at the time it took)", Q::mean_time, "mean[us]", 1e6, "%9.1f"},
+      {"mean_time_per_solved_s", "s", "pose reaching: total wall time / queries reached (the figure TRAC-IK's test program prints)", Q::mean_time_solved, "per-solved[us]", 1e6, "%15.1f"},
+      {"median_solved_query_time_s", "s", "pose reaching: median wall time of the queries reached", Q::median_time, "median[us]", 1e6, "%11.1f"},
+      {"p99_solved_query_time_s", "s", "pose reaching: 99th percentile of the wall time of the queries reached", Q::p99_time, "p99[us]", 1e6, "%9.1f"},
+      {"mean_query_iterations", "", "pose reaching: mean iterations per query (all restarts)", Q::iterations, "iter", 1, "%8.1f"},
+      {"mean_query_restarts", "", "pose reaching: mean random restarts per query", Q::restarts, "restarts", 1, "%9.2f"},
+      {"max_position_error_solved_m", "m", "pose reaching: max ‖Δp‖ over the queries reached", Q::max_position_solved, "", 1, ""},
+      {"max_orientation_error_solved_rad", "rad", "pose reaching: max rotation angle over the queries reached", Q::max_orientation_solved, "", 1, ""},
+      {"unverified_claims", "", "pose reaching: queries the solver said it reached that the runner's check refused", Q::unverified, "false+", 1, "%7.0f"},
+  };
+  for (const Def& d : defs)
+    t.push_back(MetricEntry{.key = d.key,
+                            .unit = d.unit,
+                            .description = d.description,
+                            .kind = d.what == Q::count || d.what == Q::unverified ? MetricKind::count : MetricKind::real,
+                            .machine_dependent = d.what != Q::count,
+                            .gate = MetricGate::none,
+                            .column = d.column,
+                            .column_scale = d.scale,
+                            .column_format = d.format,
+                            .make = [w = d.what](const MetricContext& c) { return std::make_unique<Q>(w, c); },
+                            .scope = MetricScope::pose_reaching});
+}
+
 template <class A, class... Args>
 std::function<std::unique_ptr<MetricAccumulator>(const MetricContext&)> with(Args... args) {
   return [=](const MetricContext&) { return std::make_unique<A>(args...); };
@@ -361,6 +457,7 @@ std::vector<MetricEntry> make_table() {
   for (int i = 0; i < 5; ++i)
     t.push_back({servo[i].first, units[i], servo[i].second, K::real, false, G::none, "", 1, "",
                  with<ServoStat>(static_cast<ServoStat::What>(i))});
+  add_pose_reaching_metrics(t);
   return t;
 }
 

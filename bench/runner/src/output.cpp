@@ -97,6 +97,27 @@ void write_trace_csv(const fs::path& file, const std::vector<TraceRow>& trace, i
   write_file_atomic(file, out);
 }
 
+void write_queries_csv(const fs::path& file, const std::vector<QueryRow>& queries) {
+  const int n = queries.empty() ? 0 : static_cast<int>(queries.front().q.size());
+  std::string out = "query,solved,claimed,time_s,iterations,restarts,position_error,orientation_error";
+  for (int i = 1; i <= n; ++i) out += ",q" + std::to_string(i);
+  out += '\n';
+  for (const QueryRow& r : queries) {
+    out += std::to_string(r.index) + (r.solved ? ",1" : ",0") + (r.claimed ? ",1," : ",0,");
+    append(out, r.time_s);
+    out += "," + std::to_string(r.iterations) + "," + std::to_string(r.restarts) + ",";
+    append(out, r.position_error);
+    out += ',';
+    append(out, r.orientation_error);
+    for (int i = 0; i < n; ++i) {
+      out += ',';
+      append(out, r.q(i));
+    }
+    out += '\n';
+  }
+  write_file_atomic(file, out);
+}
+
 std::string summary_json(const Summary& s) {
   std::string out = "{\n";
   append_json(out, "solver", s.solver);
@@ -126,7 +147,10 @@ void write_run(const fs::path& dir, const RunResult& run) {
   std::error_code ec;
   fs::create_directories(sub, ec);
   if (ec) io_error(sub, "cannot create output folder: " + ec.message());
-  write_trace_csv(sub / "trace.csv", run.trace, run.trace.empty() ? 0 : static_cast<int>(run.trace.front().q.size()));
+  if (run.summary.trajectory == kPoseReaching)
+    write_queries_csv(sub / "queries.csv", run.queries);
+  else
+    write_trace_csv(sub / "trace.csv", run.trace, run.trace.empty() ? 0 : static_cast<int>(run.trace.front().q.size()));
   write_file_atomic(sub / "summary.json", summary_json(run.summary));
 }
 

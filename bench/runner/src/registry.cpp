@@ -6,6 +6,7 @@
 #include "ikb/core/error.hpp"
 #if IKB_WITH_KDL
 #include "ikb/kdl/kdl_peers.hpp"
+#include "ikb/kdl/kdl_position.hpp"
 #endif
 #include "ikb/runner/scenario.hpp"
 
@@ -75,9 +76,44 @@ std::string solver_sections() {
 std::unique_ptr<Solver> make_solver(const Scenario& sc, std::string_view name) {
   const SolverEntry& entry = solver_entry(name);
   try {
-    return entry.make(sc.params_for(entry), SolverContext{sc.dof, sc.urdf, sc.ee_offset});
+    return entry.make(sc.params_for(entry.section_name()), SolverContext{sc.dof, sc.urdf, sc.ee_offset});
   } catch (const ParamError& e) {
     throw InputError(sc.file + ": solver_params." + entry.section_name() + "." + e.key() + ": " + e.what());
+  }
+}
+
+std::span<const PositionSolverEntry* const> position_solver_catalog() {
+  static const std::vector<const PositionSolverEntry*> all = [] {
+    std::vector<const PositionSolverEntry*> v(builtin_position_solvers().begin(), builtin_position_solvers().end());
+#if IKB_WITH_KDL
+    v.insert(v.end(), kdl_position_solvers().begin(), kdl_position_solvers().end());
+#endif
+    return v;
+  }();
+  return all;
+}
+
+const PositionSolverEntry* find_position_solver(std::string_view name) {
+  for (const auto* s : position_solver_catalog())
+    if (s->name == name) return s;
+  return nullptr;
+}
+
+bool is_pose_reaching_solver(std::string_view name) { return find_position_solver(name) || is_solver(name); }
+
+std::string pose_reaching_solver_names() {
+  std::string out;
+  for (const auto* s : position_solver_catalog()) out += (out.empty() ? "" : ", ") + s->name;
+  return out + ", " + solver_names();
+}
+
+std::unique_ptr<PositionSolver> make_position_solver(const Scenario& sc, std::string_view name) {
+  const PositionSolverEntry* entry = find_position_solver(name);
+  if (!entry) return std::make_unique<VelocityDriver>(make_solver(sc, name), sc.pose_reaching.driver);
+  try {
+    return entry->make(sc.params_for(entry->section_name()), SolverContext{sc.dof, sc.urdf, sc.ee_offset});
+  } catch (const ParamError& e) {
+    throw InputError(sc.file + ": solver_params." + entry->section_name() + "." + e.key() + ": " + e.what());
   }
 }
 

@@ -28,6 +28,15 @@ std::string not_a_file(const std::string& path) {
          (ec ? ": " + ec.message() : std::string());
 }
 
+// "" if `name` is a solver a scenario of this task can run, else why not.
+std::string not_a_solver_for(const std::string& name, Task task) {
+  if (task == Task::pose_reaching ? is_pose_reaching_solver(name) : is_solver(name)) return {};
+  if (find_position_solver(name))
+    return "'" + name + "' is a position solver: it runs with task: pose_reaching only; valid here: " + solver_names();
+  return "unknown solver '" + name + "'; valid: " +
+         (task == Task::pose_reaching ? pose_reaching_solver_names() : solver_names());
+}
+
 bool positive(double v) { return v > 0; }
 bool non_negative(double v) { return v >= 0; }
 bool any(double) { return true; }
@@ -38,8 +47,9 @@ bool any(double) { return true; }
 
 // `solver_params:`: one section per solver (or "kdl" for the three KDL peers), each read against
 // the solver's declared parameters; every section of the catalog gets its defaults.
-void read_solver_params(YamlFields* f, const std::string& file, Scenario& s) {
-  for (const auto* entry : solver_catalog()) {
+template <class Entry>
+void read_sections(YamlFields* f, const std::string& file, Scenario& s, std::span<const Entry* const> catalog) {
+  for (const auto* entry : catalog) {
     const std::string& section = entry->section_name();
     if (s.solver_params.count(section)) continue;
     if (f && f->has(section)) {
@@ -56,7 +66,41 @@ void read_solver_params(YamlFields* f, const std::string& file, Scenario& s) {
       s.solver_params.emplace(section, ParamSet(entry->params));
     }
   }
+}
+
+// `solver_params:`: the sections of the velocity solvers, then of the position solvers.
+void read_solver_params(YamlFields* f, const std::string& file, Scenario& s) {
+  read_sections(f, file, s, solver_catalog());
+  read_sections(f, file, s, position_solver_catalog());
   if (f) f->finish();
+}
+
+// `pose_reaching:` (task: pose_reaching only).
+void read_pose_reaching(YamlFields& f, const std::string& file, PoseReachingSettings& pr) {
+  YamlFields r(f.child("pose_reaching"), file, "pose_reaching.");
+  long long samples = pr.samples, seed = static_cast<long long>(pr.seed), iterations = pr.max_iterations;
+  r.integer("samples", samples, 1, 10000000);
+  r.integer("seed", seed, 0, (1LL << 62));
+  r.number("position_tolerance", pr.tolerance.position, positive, "a finite number > 0 (m)");
+  r.number("orientation_tolerance", pr.tolerance.orientation, positive, "a finite number > 0 (rad)");
+  std::string rule = "per_axis", start = "mid";
+  r.string("tolerance", rule, {"per_axis", "norm"});
+  r.number("time_limit_s", pr.time_limit_s, positive, "a finite number > 0 (s of wall time per query)");
+  r.integer("max_iterations", iterations, 1, 1000000000);
+  r.string("seed_posture", start, {"mid", "random", "previous"});
+  if (r.has("driver")) {
+    YamlFields d(r.child("driver"), file, "pose_reaching.driver.");
+    d.number("dt", pr.driver.dt, positive, "a finite number > 0 (s)");
+    d.number("gain", pr.driver.gain, positive, "a finite number > 0 (1/s)");
+    d.number("step_cap", pr.driver.step_cap, positive, "a finite number > 0 (rad per iteration)");
+    d.finish();
+  }
+  r.finish();
+  pr.samples = static_cast<int>(samples);
+  pr.seed = static_cast<std::uint64_t>(seed);
+  pr.max_iterations = static_cast<int>(iterations);
+  pr.tolerance.per_axis = rule == "per_axis";
+  pr.seed_posture = start == "mid" ? SeedPosture::mid : start == "random" ? SeedPosture::random : SeedPosture::previous;
 }
 
 // `trajectory:`: `type` (default figure_eight), that type's declared keys and the optional
@@ -114,7 +158,9 @@ void Scenario::validate() const {
   if (acceleration.limit.size() != dof) fail(*this, "acceleration.limit", "must be " + n_joints + " accelerations");
   if (solvers.empty()) fail(*this, "solvers", "must name at least one of " + solver_names());
   for (const auto& s : solvers)
-    if (!is_solver(s)) fail(*this, "solvers", "unknown solver '" + s + "'; valid: " + solver_names());
+    if (const std::string why = not_a_solver_for(s, task); !why.empty()) fail(*this, "solvers", why);
+  if (task == Task::pose_reaching && (mode == Mode::dynamic || level == Level::acceleration))
+    fail(*this, "task", "pose_reaching is a kinematic, position-level benchmark: not with mode: dynamic or level: acceleration");
   if (level == Level::acceleration)
     for (const auto& s : solvers)
       if (!solver_entry(s).takes_bounds)
@@ -129,15 +175,17 @@ void Scenario::validate() const {
   if (mode == Mode::dynamic && level == Level::acceleration)
     fail(*this, "mode", "the dynamic mode supports level: velocity only (the servos track the "
                         "integrated joint positions); level: acceleration is kinematic only");
-  for (const auto& s : solvers)
-    if (!solver_params.count(solver_entry(s).section_name()))
+  for (const auto& s : solvers) {
+    const PositionSolverEntry* position = find_position_solver(s);
+    if (!solver_params.count(position ? position->section_name() : solver_entry(s).section_name()))
       fail(*this, "solver_params", "no parameters for '" + s + "' (internal)");
-  check_run_size(*this);
+  }
+  if (task != Task::pose_reaching) check_run_size(*this);
 }
 
-const ParamSet& Scenario::params_for(const SolverEntry& solver) const {
-  const auto it = solver_params.find(solver.section_name());
-  if (it == solver_params.end()) fail(*this, "solver_params." + solver.section_name(), "missing (internal)");
+const ParamSet& Scenario::params_for(const std::string& section) const {
+  const auto it = solver_params.find(section);
+  if (it == solver_params.end()) fail(*this, "solver_params." + section, "missing (internal)");
   return it->second;
 }
 
@@ -338,8 +386,13 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     f.vector("H", s.H_diagonal, positive, "finite numbers > 0, the diagonal of H; or paper, identity, mass");
   }
   std::string task = "position";
-  f.string("task", task, {"position", "pose"});
-  s.task = task == "pose" ? Task::pose : Task::position;
+  f.string("task", task, {"position", "pose", "pose_reaching"});
+  s.task = task == "pose" ? Task::pose : task == "pose_reaching" ? Task::pose_reaching : Task::position;
+  if (f.has("pose_reaching")) {
+    if (s.task != Task::pose_reaching)
+      f.fail(f.child("pose_reaching"), "pose_reaching", "only with task: pose_reaching, got task: " + task);
+    read_pose_reaching(f, path, s.pose_reaching);
+  }
   if (s.orientation && s.task != Task::pose)
     f.fail(orientation, "trajectory.orientation",
            "an orientation path needs task: pose (the position task does not track orientation), got task: " + task);
@@ -379,8 +432,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
            "positions); level: acceleration is kinematic only");
   f.string_list("solvers", s.solvers);
   for (const auto& name : s.solvers)
-    if (!is_solver(name))
-      f.fail(f.child("solvers"), "solvers", "unknown solver '" + name + "'; valid: " + solver_names());
+    if (const std::string bad = not_a_solver_for(name, s.task); !bad.empty()) f.fail(f.child("solvers"), "solvers", bad);
   if (f.has("solver_params")) {
     YamlFields p(f.child("solver_params"), path, "solver_params.");
     read_solver_params(&p, path, s);

@@ -211,15 +211,18 @@ StepResult KdlNso::solve(const Problem& p, JointVec& qdot) {
 // ---------------------------------------------------------------------------------------------
 // Catalog entries. Like dls, the peers ignore ξ±: the runner clamps θ at its position limits.
 
-namespace {
-
 std::vector<ParamSpec> kdl_params() {
   const KdlParams d;
   return {text_param("base", d.base, "URDF link the chain starts at"),
           text_param("tip", d.tip, "URDF link the chain ends at (the flange)"),
           number_param("lambda", d.lambda, "", "kdl-wdls damping λ", 0, true),
-          number_param("nso_alpha", d.nso_alpha, "", "kdl-nso null-space gain", 0)};
+          number_param("nso_alpha", d.nso_alpha, "", "kdl-nso null-space gain", 0),
+          number_param("eps", 1e-5, "", "kdl-nr-jl, kdl-lma: KDL's stop tolerance on each component of the pose error", 0, true),
+          number_param("lma_rotation_weight", 1.0, "", "kdl-lma: task weight of the rotation rows (KDL's default 0.01)", 0, true),
+          integer_param("lma_maxiter", 500, 1, 1000000, "", "kdl-lma: iterations of one CartToJnt call (KDL's default)")};
 }
+
+namespace {
 
 template <class Peer>
 std::unique_ptr<Solver> make_peer(const ParamSet& ps, const SolverContext& ctx) {

@@ -48,6 +48,17 @@ struct Divergence {
   double margin = 0;  // joint_position: how far beyond `limit` counts as diverged, rad
 };
 
+// One query of a pose-reaching run (task: pose_reaching) as the metrics see it: handed to the
+// metric set as a StepSample with `recorded` false, so that no tracking metric counts it.
+struct QuerySample {
+  bool solved = false;   // checked by the runner: FK within the tolerance, θ finite and within the limits
+  bool claimed = false;  // the solver said it converged
+  double time_s = 0;     // wall time of the query
+  int iterations = 0, restarts = 0;
+  double position_error = 0;     // ‖Δp‖ at the returned θ, m
+  double orientation_error = 0;  // rotation angle at the returned θ, rad
+};
+
 // One control step as the metrics see it.
 struct StepSample {
   double t = 0;             // s; < 0 during the approach
@@ -63,6 +74,7 @@ struct StepSample {
   double err_rot = 0;       // orientation error angle, rad
   const ServoSample* servo = nullptr;  // dynamic mode only
   const Divergence* divergence = nullptr;  // the step that ended the run as diverged only
+  const QuerySample* query = nullptr;      // a pose-reaching query (then recorded = false)
 };
 
 struct MetricContext {
@@ -73,6 +85,7 @@ struct MetricContext {
   // ‖r_d − shoulder‖ ≤ R. NaN (nothing counts as unreachable) for a model without them.
   Eigen::Vector3d shoulder = Eigen::Vector3d::Constant(NAN);
   double reach = NAN;
+  long long queries = 0;    // queries of a pose-reaching run (0 otherwise; for reserving)
 };
 
 class MetricAccumulator {
@@ -83,6 +96,9 @@ class MetricAccumulator {
 };
 
 enum class MetricKind { real, count };
+// Which runs a metric describes: the tracking runs (a trajectory) or pose reaching. The printed
+// table shows the columns of the runs' scope; summary.json and the CSVs hold every metric.
+enum class MetricScope { tracking, pose_reaching };
 // How the accuracy gate (scripts/accuracy_gate.py) compares a metric with its golden value.
 enum class MetricGate { tolerance, exact, none };
 
@@ -98,6 +114,7 @@ struct MetricEntry {
   double column_scale = 1;
   std::string column_format;
   std::function<std::unique_ptr<MetricAccumulator>(const MetricContext&)> make;
+  MetricScope scope = MetricScope::tracking;
 };
 
 std::span<const MetricEntry> metric_table();

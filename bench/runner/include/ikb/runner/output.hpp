@@ -11,9 +11,12 @@ namespace ikb {
 // Header of trace.csv for n joints: t,q1..qn,dq1..dqn,x,y,z,xd,yd,zd,err,ke,ke_true,err_rot
 std::string trace_header(int n);
 void write_trace_csv(const std::filesystem::path& file, const std::vector<TraceRow>& trace, int n);
+// queries.csv of a pose-reaching run: query,solved,claimed,time_s,iterations,restarts,
+// position_error,orientation_error,q1..qn (the θ returned).
+void write_queries_csv(const std::filesystem::path& file, const std::vector<QueryRow>& queries);
 // The descriptors, the status counts, then every metric of metric_table() (null where undefined).
 std::string summary_json(const Summary& s);
-// DIR/<solver>/trace.csv and DIR/<solver>/summary.json. Throws InputError if DIR is unwritable.
+// DIR/<solver>/trace.csv (queries.csv for pose reaching) and DIR/<solver>/summary.json. Throws InputError if DIR is unwritable.
 void write_run(const std::filesystem::path& dir, const RunResult& run);
 
 // Writes `content` to `file` through `file`.tmp + rename; throws InputError on failure.

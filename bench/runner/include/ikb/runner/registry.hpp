@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "ikb/solvers/position_solver.hpp"
 #include "ikb/solvers/solver_entry.hpp"
 
 namespace ikb {
@@ -33,5 +34,18 @@ std::string solver_sections();
 // The solver `name` with the scenario's parameters for it and the robot's facts (n, URDF).
 // Throws InputError for an unknown name or a failing factory.
 std::unique_ptr<Solver> make_solver(const Scenario& scenario, std::string_view name);
+
+// Pose reaching (task: pose_reaching). The position solvers: the in-house ones
+// (solvers/src/position_list.hpp), then KDL's. Every velocity solver of the catalog also takes
+// part, iterated by VelocityDriver.
+std::span<const PositionSolverEntry* const> position_solver_catalog();
+const PositionSolverEntry* find_position_solver(std::string_view name);
+// A position solver or a velocity solver: what a pose-reaching scenario's `solvers:` may name.
+bool is_pose_reaching_solver(std::string_view name);
+// "bounded-lm, kdl-nr-jl, ..., qp-pdnn, ...": the position solvers, then the velocity ones.
+std::string pose_reaching_solver_names();
+// The position solver `name` (or the velocity solver `name` in a VelocityDriver with the
+// scenario's pose_reaching.driver settings), with the scenario's parameters for it.
+std::unique_ptr<PositionSolver> make_position_solver(const Scenario& scenario, std::string_view name);
 
 }  // namespace ikb

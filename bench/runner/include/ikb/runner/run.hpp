@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ikb/runner/scenario.hpp"
@@ -51,8 +52,22 @@ struct Summary {
   double metric(const std::string& key) const;
 };
 
+// One row of queries.csv (pose reaching): the query, what the solver returned and the check.
+struct QueryRow {
+  int index;
+  bool solved, claimed;
+  double time_s;
+  int iterations, restarts;
+  double position_error, orientation_error;
+  JointVec q;  // θ returned
+};
+
+// The `trajectory` descriptor of a pose-reaching run's summary (it follows no trajectory).
+inline constexpr std::string_view kPoseReaching = "pose_reaching";
+
 struct RunResult {
   std::vector<TraceRow> trace;
+  std::vector<QueryRow> queries;  // pose reaching (then the trace is empty)
   Summary summary;
 };
 
@@ -95,7 +110,14 @@ RunResult run_kinematic(const Scenario& scenario, const RobotModel& model, const
 RunResult run_dynamic(const Scenario& scenario, const RobotModel& model, const std::string& solver,
                       const StepHook& hook = {}, TraceMode trace = TraceMode::keep);
 
-// run_kinematic or run_dynamic, by scenario.mode.
+// The pose-reaching benchmark (task: pose_reaching, run_pose_reaching.cpp): the query set of
+// scenario.pose_reaching (targets = FK of seeded uniform postures within the limits, the same for
+// every solver) solved by one position solver (or a velocity solver in the VelocityDriver), each
+// query timed and checked by FK. TraceMode::none keeps no queries.csv rows.
+RunResult run_pose_reaching(const Scenario& scenario, const RobotModel& model, const std::string& solver,
+                            TraceMode trace = TraceMode::keep);
+
+// run_pose_reaching by scenario.task, else run_kinematic or run_dynamic by scenario.mode.
 RunResult run(const Scenario& scenario, const RobotModel& model, const std::string& solver,
               const StepHook& hook = {}, TraceMode trace = TraceMode::keep);
 

@@ -14,12 +14,15 @@
 #include "ikb/core/param_spec.hpp"
 #include "ikb/core/types.hpp"
 #include "ikb/solvers/solver_entry.hpp"
+#include "ikb/solvers/velocity_driver.hpp"
 #include "ikb/trajectories/orientation.hpp"
 #include "ikb/trajectories/trajectory.hpp"
 
 namespace ikb {
 
-enum class Task { position, pose };          // m = 3, or m = 6 (orientation as a rotation vector)
+// m = 3, or m = 6 (orientation as a rotation vector); or the pose-reaching benchmark (position
+// IK of sampled reachable poses, no trajectory: run_pose_reaching.cpp)
+enum class Task { position, pose, pose_reaching };
 enum class Level { velocity, acceleration };  // eqs. 5-9, or eqs. 20-26
 enum class HMode { diagonal, mass };          // H of eq. 5: a fixed diagonal, or M(θ) each step
 enum class Mode { kinematic, dynamic };       // eq. 32 integration, or MuJoCo physics + servos
@@ -41,6 +44,21 @@ struct AccelerationSettings {
   double eta_p = 0.9;  // ηp of eq. 26: the share of the position range that is used
   double mu_v = 20.0;  // μv of eq. 26, 1/s
   JointVec limit;      // θ̈⁺ = −θ̈⁻, rad/s² per joint (default 10: not in the KUKA data, chosen)
+};
+
+// `pose_reaching:` (task: pose_reaching), TRAC-IK's protocol by default: `samples` postures
+// drawn uniformly within the joint limits (seeded), each target the flange pose there; the full
+// 6-D pose asked within the tolerance; at most `time_limit_s` of wall time per query; every query
+// seeded from the middle of the joint ranges.
+enum class SeedPosture { mid, random, previous };
+struct PoseReachingSettings {
+  int samples = 1000;
+  std::uint64_t seed = 1;
+  PoseTolerance tolerance;           // 1e-5 m and 1e-5 rad on every axis (TRAC-IK's)
+  double time_limit_s = 0.005;       // wall time per query (TRAC-IK's 5 ms)
+  int max_iterations = 1000000;      // and iterations per query
+  SeedPosture seed_posture = SeedPosture::mid;
+  VelocityDriverParams driver;       // how a velocity solver is iterated (velocity_driver.hpp)
 };
 
 struct Scenario {
@@ -79,13 +97,15 @@ struct Scenario {
   // `solver_params:` by section (a solver's name, or "kdl" for the three KDL peers): every
   // section of the catalog, its declared defaults filled in.
   std::map<std::string, ParamSet, std::less<>> solver_params;
+  PoseReachingSettings pose_reaching;  // task: pose_reaching only
   std::uint64_t seed = 1;        // seeds the dynamic mode's measurement noise
   double max_trace_mb = 2048;    // refuse runs whose trace would need more memory (run_checks.hpp)
 
   // Throws InputError naming `file`, the field and what is allowed.
   void validate() const;
   // The checked parameters of a solver (its section's).
-  const ParamSet& params_for(const SolverEntry& solver) const;
+  const ParamSet& params_for(const SolverEntry& solver) const { return params_for(solver.section_name()); }
+  const ParamSet& params_for(const std::string& section) const;
 };
 
 // Reads and validates a scenario file. Unknown keys, wrong types, NaN/inf and out-of-range

@@ -47,6 +47,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
@@ -73,6 +74,9 @@ struct KdlParams {
   double nso_alpha = 0.25;    // kdl-nso null-space gain
   std::array<double, 3> tip_offset{0, 0, 0};  // the point KDL tracks, in the tip link's frame (m)
 };
+
+// The `kdl` section's parameters, shared by every KDL entry (velocity and position).
+std::vector<ParamSpec> kdl_params();
 
 // The KDL peers' catalog entries (kdl-pinv, kdl-wdls, kdl-nso), in that order.
 std::span<const SolverEntry* const> kdl_solvers();
