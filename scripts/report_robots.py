@@ -2,11 +2,15 @@
 figure-eight of scenarios/<robot>/figure8.yaml) and "Robust to singularities?" (scenarios/<robot>/
 reach.yaml: 5 cm beyond the stretched reach and back; wrist.yaml: through the wrist alignment), from
 the sweeps `ikbench report` wrote to DATA/robot_<robot>/, DATA/solvers/ (the LWR),
-DATA/reach_<robot>/ and DATA/wrist_<robot>/, and the traces in DATA/<path>/<robot>/<solver>/."""
+DATA/reach_<robot>/ and DATA/wrist_<robot>/, and the traces in DATA/<path>/<robot>/<solver>/; and
+"Pose reaching" (scenarios/<robot>/pose_reaching.yaml, 1000 queries) from DATA/pose_reaching_<robot>/
+beside TRAC-IK's published figures."""
+import csv
 import math
 import os
 
 from plot_figures import InputError, color_of
+from pose_reaching_table import PUBLISHED
 
 ROBOTS = [("kuka_lwr", "KUKA LWR"), ("kuka_iiwa14", "KUKA iiwa 14"), ("franka_panda", "Franka Panda"),
           ("ur5e", "UR5e")]
@@ -55,6 +59,11 @@ def _trace(path):
 
 
 def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
+    _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB)
+    _pose_reaching(D, H, P, TAB)
+
+
+def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     fig_rows = {}
     H(2, "Every solver on every robot")
     P("Every solver of `ikbench list` on each robot's figure-eight (`scenarios/<robot>/figure8.yaml`, "
@@ -184,3 +193,35 @@ def _speed_figure(D, path, fig_name, title, caption, save, plt, np, IMG):
     fig.suptitle("Robust to singularities? " + title)
     save(fig, fig_name, srcs, path + " speed")
     IMG("figures/%s.png" % fig_name, caption)
+
+
+def _pose_reaching(D, H, P, TAB):
+    """The pose-reaching table: per arm and solver, the solve rate and query times (wall clock,
+    from sweep_timing.csv), beside TRAC-IK's published rates."""
+    H(2, "Pose reaching (TRAC-IK's protocol)")
+    P("Position IK of random reachable poses (`scenarios/<robot>/pose_reaching.yaml`): postures drawn "
+      "uniformly within the joint limits, the flange pose there as the target, the full 6-D pose within "
+      "1e-5 m and 1e-5 rad on every axis, at most 5 ms of wall time per query, every query seeded from the "
+      "middle of the joint ranges; each answer checked by FK. The report runs 1000 of the 10 000 queries "
+      "(`bash scripts/pose_reaching.sh` runs all of them with every solver). The published rates are "
+      "TRAC-IK's own, on its machine, with its URDFs and samples (UR5 there, UR5e here); rates depend on "
+      "the machine's speed since the limit is wall time.")
+    table = []
+    for robot, name in ROBOTS:
+        path = os.path.join(D, "pose_reaching_" + robot, "sweep_timing.csv")
+        if not os.path.isfile(path):
+            raise InputError("%s: missing (ikbench report writes it)" % path)
+        with open(path, encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        rows.sort(key=lambda r: (-float(r["solve_rate"]), float(r["mean_query_time_s"])))
+        for r in rows:
+            table.append([name, r["solver"], "%.1f" % (100 * float(r["solve_rate"])),
+                          "%.1f" % (1e6 * float(r["mean_query_time_s"])),
+                          "%.1f" % (1e6 * float(r["mean_time_per_solved_s"])), "%.1f" % float(r["mean_query_iterations"]),
+                          "%.2f" % float(r["mean_query_restarts"])])
+        if robot in PUBLISHED:
+            _, kdl, trac = PUBLISHED[robot]
+            table.append([name, "*published KDL NR_JL*", "*%.1f*" % kdl, "*1800-4200 (all arms)*", "", "", ""])
+            table.append([name, "*published TRAC-IK*", "*%.2f*" % trac, "*230-370 (all arms)*", "", "", ""])
+    TAB(["robot", "solver", "solved [%]", "mean over all queries [µs]", "total / solved [µs]", "iterations",
+         "restarts"], table)

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "ikb/contract/alloc_counter.hpp"
 #include "ikb/core/serial_chain.hpp"
 #include "ikb/kdl/kdl_peers.hpp"
 #include "ikb/runner/registry.hpp"
@@ -150,8 +151,12 @@ TEST(PoseReaching, EverySolvedQueryIsVerifiedByFk) {
         EXPECT_LE(e.tail<3>().cwiseAbs().maxCoeff(), 1e-5 + 1e-12) << robot << " " << solver << " " << row.index;
       }
       EXPECT_EQ(solved, static_cast<int>(std::lround(r.summary.metric("solve_rate") * 100))) << robot << " " << solver;
-      if (solver == "bounded-lm") EXPECT_EQ(solved, 100) << robot;
-      if (solver == "kdl-nr-jl") EXPECT_GT(solved, 20) << robot;  // it works at all (published: 16-68 %)
+      if (solver == "bounded-lm") {
+        EXPECT_EQ(solved, 100) << robot;
+      }
+      if (solver == "kdl-nr-jl") {
+        EXPECT_GT(solved, 20) << robot;  // it works at all (published: 16-68 %)
+      }
       std::printf("%-14s %-12s solved %3d / 100\n", robot.c_str(), solver.c_str(), solved);
     }
   }
@@ -225,4 +230,40 @@ TEST(PoseReaching, PositionSolversOnlyInPoseReaching) {
   }
   for (const auto& robot : robots())
     for (const auto* e : position_solver_catalog()) EXPECT_NE(make_position_solver(small(robot, 1, e->name), e->name), nullptr);
+}
+
+// No heap allocation inside a query: bounded-lm and the driver around an allocation-free
+// velocity solver, over 50 queries each after one warm-up query (the runner's loop copies only
+// into storage sized before it).
+TEST(PoseReaching, QueriesDoNotAllocate) {
+  const Scenario sc = small("kuka_iiwa14", 1, "bounded-lm");
+  const RobotModel& model = *shared_model(sc.model);
+  const SerialChain chain = sim::model_chain(model, model.site_id(sc.site));
+  BoundedLm lm{BoundedLmParams{}};
+  VelocityDriver driver(make_solver(sc, "qp-exact"), VelocityDriverParams{});
+  PoseQuery q;
+  q.chain = &chain;
+  q.lower = model.limits().lower;
+  q.upper = model.limits().upper;
+  q.seed = mid_range(q.lower, q.upper);
+  q.max_iterations = 500;
+  std::uint64_t rng = 11;
+  JointVec posture, theta = q.seed;
+  for (PositionSolver* s : {static_cast<PositionSolver*>(&lm), static_cast<PositionSolver*>(&driver)}) {
+    random_posture(q.lower, q.upper, rng, posture);
+    q.target = chain.forward(posture);
+    q.deadline = PoseClock::now() + std::chrono::seconds(100);
+    s->solve(q, theta);  // warm-up
+    std::size_t allocations = 0;
+    for (int k = 0; k < 50; ++k) {
+      random_posture(q.lower, q.upper, rng, posture);
+      q.target = chain.forward(posture);
+      q.seed_rng = static_cast<std::uint64_t>(k);
+      q.deadline = PoseClock::now() + std::chrono::seconds(100);
+      contract::alloc_counter_start();
+      s->solve(q, theta);
+      allocations += contract::alloc_counter_stop();
+    }
+    EXPECT_EQ(allocations, 0u) << s->name();
+  }
 }

@@ -116,8 +116,8 @@ TEST(SixJointArm, PostureAndHAreSizedByTheModel) {
 }
 
 // Every metric of the table is written; kinematic runs leave the servo metrics undefined, and a
-// path that stays within the reach the outside-the-reach ones, and a run that did not diverge
-// the diverged_* ones.
+// path that stays within the reach the outside-the-reach ones, a run that did not diverge
+// the diverged_* ones, and a tracking run the pose-reaching ones.
 TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/figure8.yaml");
   sc.duration = 0.2;
@@ -128,7 +128,7 @@ TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
     const std::string& key = metric_table()[i].key;
     const bool undefined = key.rfind("servo_", 0) == 0 || key.rfind("diverged_", 0) == 0 ||
                            key == "mean_error_unreachable_m" || key == "max_error_unreachable_m" ||
-                           key == "max_beyond_reach_m";
+                           key == "max_beyond_reach_m" || metric_table()[i].scope == MetricScope::pose_reaching;
     EXPECT_EQ(std::isnan(r.summary.values[i]), undefined) << key;
   }
   // peak ‖θ̈‖ is the largest backward difference of θ̇ between rows of [0, T]

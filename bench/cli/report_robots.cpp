@@ -11,7 +11,7 @@ std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::fi
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& r : report_robots())
     if (r != "kuka_lwr") out.emplace_back("robot_" + r, (scenarios / "report" / ("robot_" + r + ".yaml")).string());
-  for (const char* path : {"reach", "wrist"})
+  for (const char* path : {"reach", "wrist", "pose_reaching"})
     for (const auto& r : report_robots())
       out.emplace_back(path + ("_" + r), (scenarios / "report" / (path + ("_" + r) + ".yaml")).string());
   return out;

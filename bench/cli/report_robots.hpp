@@ -13,7 +13,8 @@ namespace ikb::cli {
 // The robots, in the report's order (folders of models/ and scenarios/).
 const std::vector<std::string>& report_robots();
 // (data folder name, sweep file): robot_<robot> (figure8, every solver; the LWR's is the solvers
-// sweep), reach_<robot> (reach, every solver) and wrist_<robot> (wrist, every solver), under
+// sweep), reach_<robot> (reach, every solver), wrist_<robot> (wrist, every solver) and
+// pose_reaching_<robot> (1000 pose-reaching queries, the position solvers and qp-exact), under
 // scenarios/report/.
 std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::filesystem::path& scenarios);
 // scenarios/<robot>/reach.yaml and wrist.yaml per robot, loaded and checked, and the solvers whose

@@ -35,6 +35,8 @@ Shard parse_shard(const std::string& text, const std::string& option) {
 }
 
 double case_cost(const Scenario& sc, const std::string& solver) {
+  // pose reaching: each query costs at most its time limit (the failures cost it in full)
+  if (sc.task == Task::pose_reaching) return sc.pose_reaching.samples * sc.pose_reaching.time_limit_s * 1e9;
   const StepCounts n = step_counts(sc);
   const double step_ns = solver_entry(solver).step_ns;
   const double per_step = (step_ns > 0 ? step_ns : kUnknownStepNs) + kLoopNs +
