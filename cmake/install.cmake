@@ -42,7 +42,7 @@ set(ikb_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ikbench)
 install(EXPORT ikbenchTargets NAMESPACE ikbench:: DESTINATION ${ikb_cmake_dir})
 configure_package_config_file(cmake/ikbenchConfig.cmake.in ${CMAKE_BINARY_DIR}/ikbenchConfig.cmake
   INSTALL_DESTINATION ${ikb_cmake_dir} PATH_VARS IKB_INSTALL_DATADIR)
-# 0.x: a minor release may change the API, so find_package(ikbench 0.2) accepts 0.2.* only.
+# 0.x: a minor release may change the API, so find_package(ikbench 0.3) accepts 0.3.* only.
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/ikbenchConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/ikbenchConfig.cmake ${CMAKE_BINARY_DIR}/ikbenchConfigVersion.cmake

@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)  # Eigen unoptimised is ~100x slower
 endif()
 
-find_package(ikbench 0.2 REQUIRED)
+find_package(ikbench 0.3 REQUIRED)
 
 # my_solver.so: a MODULE library against ikbench::plugin (headers; the ikbench binary that
 # loads it provides the functions it calls).

@@ -8,6 +8,7 @@ plug-in and exit 2; a plug-in solver runs in `run` and `sweep` and takes `solver
 """
 import argparse
 import csv
+import json
 import os
 import re
 import subprocess
@@ -15,7 +16,7 @@ import sys
 import tempfile
 
 ap = argparse.ArgumentParser()
-for a in ("--ikbench", "--source", "--broken", "--wrong-version", "--no-entry"):
+for a in ("--ikbench", "--source", "--broken", "--wrong-version", "--no-entry", "--position"):
     ap.add_argument(a, required=True)
 args = ap.parse_args()
 failures, passes = [], []
@@ -119,6 +120,25 @@ with tempfile.TemporaryDirectory() as tmp:
     r = ikbench("sweep", sweep, "--plugin", rebuilt, "--jobs", "1", "--out", os.path.join(tmp, "sweep"))
     expect(r.returncode == 0 and "1 of 3 cases already in" in r.stderr,
            "sweep: a rebuilt plug-in reruns its cases (%s)" % r.stderr.strip()[-200:])
+
+    # a position solver from a plug-in runs in pose reaching beside the built-in ones
+    r = ikbench("list", "--position", "--plugin", args.position)
+    expect(r.returncode == 0 and "plugin-newton" in r.stdout, "list --position shows the plug-in's position solver")
+    pose = os.path.join(tmp, "pose.yaml")
+    with open(pose, "w") as f:
+        f.write("extends: %s\npose_reaching: {samples: 20, time_limit_s: 1, max_iterations: 500}\n"
+                "solver_params:\n  plugin-newton:\n    damping: 1e-5\n"
+                % os.path.join(args.source, "scenarios", "kuka_lwr", "pose_reaching.yaml"))
+    r = ikbench("run", pose, "--plugin", args.position, "--solver", "plugin-newton", "--solver", "bounded-lm",
+                "--out", os.path.join(tmp, "pose"))
+    summary = os.path.join(tmp, "pose", "plugin-newton", "summary.json")
+    rate = json.load(open(summary))["solve_rate"] if os.path.exists(summary) else None
+    expect(r.returncode == 0 and rate is not None and rate > 0 and
+           os.path.exists(os.path.join(tmp, "pose", "plugin-newton", "queries.csv")),
+           "run: the plug-in position solver answers pose-reaching queries (exit %d, solve_rate %s: %s)"
+           % (r.returncode, rate, r.stderr.strip()[-300:]))
+    refused(["run", pose, "--solver", "plugin-newton"], ["plugin-newton"],
+            "without --plugin the position solver is unknown")
 
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)

@@ -28,8 +28,18 @@ std::map<std::string, std::string>& origins() {  // solver -> plugin_origin
 
 struct Collector final : PluginRegistry {
   std::vector<const SolverEntry*> entries;
+  std::vector<const PositionSolverEntry*> positions;
   void add(const SolverEntry& e) override { entries.push_back(&e); }
+  void add_position(const PositionSolverEntry& e) override { positions.push_back(&e); }
 };
+
+// A name the catalogs (velocity and position) or the entries before `i` of this plug-in have.
+template <class Entry>
+bool taken(const std::string& name, const std::vector<const Entry*>& entries, std::size_t i) {
+  return find_solver(name) || find_position_solver(name) ||
+         std::any_of(entries.begin(), entries.begin() + static_cast<std::ptrdiff_t>(i),
+                     [&](const Entry* o) { return o->name == name; });
+}
 
 // Closes the library unless release()d (on every refusal).
 struct Handle {
@@ -77,28 +87,39 @@ void load_plugin(const std::string& path) {
   } catch (const std::exception& e) {
     fail(std::string("registration failed: ") + e.what());
   }
-  if (c.entries.empty()) fail("registers no solver");
+  if (c.entries.empty() && c.positions.empty()) fail("registers no solver");
   std::vector<std::string> sections;
   for (const auto* s : solver_catalog()) sections.push_back(s->section_name());
-  for (std::size_t i = 0; i < c.entries.size(); ++i) {
-    const SolverEntry& e = *c.entries[i];
+  for (const auto* s : position_solver_catalog()) sections.push_back(s->section_name());
+  // The checks every entry gets, velocity or position (Entry: SolverEntry or PositionSolverEntry).
+  auto check_entry = [&](const auto& e, const auto& entries, std::size_t i) {
     if (e.name.empty()) fail("a solver entry has an empty name");
     if (!e.make) fail("solver '" + e.name + "' has no factory (make)");
-    if (e.settle_calls < 1) fail("solver '" + e.name + "': settle_calls must be >= 1");
-    const bool twice = std::any_of(c.entries.begin(), c.entries.begin() + static_cast<std::ptrdiff_t>(i),
-                                   [&](const SolverEntry* o) { return o->name == e.name; });
-    if (twice || find_solver(e.name))
-      fail("solver '" + e.name + "' is already defined" + (twice ? " in this plug-in" : "") +
-           "; the catalog has: " + solver_names());
+    if (taken(e.name, entries, i))
+      fail("solver '" + e.name + "' is already defined; the catalog has: " + pose_reaching_solver_names());
     if (std::find(sections.begin(), sections.end(), e.section_name()) != sections.end())
       fail("solver '" + e.name + "': solver_params section '" + e.section_name() + "' is already taken");
-    if (!e.section.empty() && find_solver(e.section))
+    if (!e.section.empty() && (find_solver(e.section) || find_position_solver(e.section)))
       fail("solver '" + e.name + "': section '" + e.section + "' is another solver's name");
+  };
+  for (std::size_t i = 0; i < c.entries.size(); ++i) {
+    check_entry(*c.entries[i], c.entries, i);
+    if (c.entries[i]->settle_calls < 1) fail("solver '" + c.entries[i]->name + "': settle_calls must be >= 1");
+  }
+  for (std::size_t i = 0; i < c.positions.size(); ++i) {
+    check_entry(*c.positions[i], c.positions, i);
+    if (std::any_of(c.entries.begin(), c.entries.end(), [&](const SolverEntry* o) { return o->name == c.positions[i]->name; }))
+      fail("solver '" + c.positions[i]->name + "' is already defined in this plug-in");
   }
   // Sections may be shared within the plug-in (as the KDL peers share "kdl").
   const std::string origin = std::filesystem::path(path).filename().string() + " " + file_hash(path);
   for (const auto* e : c.entries) {
     add_solver(*e);
+    names().push_back(e->name);
+    origins()[e->name] = origin;
+  }
+  for (const auto* e : c.positions) {
+    add_position_solver(*e);
     names().push_back(e->name);
     origins()[e->name] = origin;
   }

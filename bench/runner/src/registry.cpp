@@ -82,8 +82,9 @@ std::unique_ptr<Solver> make_solver(const Scenario& sc, std::string_view name) {
   }
 }
 
-std::span<const PositionSolverEntry* const> position_solver_catalog() {
-  static const std::vector<const PositionSolverEntry*> all = [] {
+namespace {
+std::vector<const PositionSolverEntry*>& position_catalog() {
+  static std::vector<const PositionSolverEntry*> all = [] {
     std::vector<const PositionSolverEntry*> v(builtin_position_solvers().begin(), builtin_position_solvers().end());
 #if IKB_WITH_KDL
     v.insert(v.end(), kdl_position_solvers().begin(), kdl_position_solvers().end());
@@ -91,6 +92,15 @@ std::span<const PositionSolverEntry* const> position_solver_catalog() {
     return v;
   }();
   return all;
+}
+}  // namespace
+
+std::span<const PositionSolverEntry* const> position_solver_catalog() { return position_catalog(); }
+
+void add_position_solver(const PositionSolverEntry& entry) {
+  if (find_solver(entry.name) || find_position_solver(entry.name))
+    throw InputError("solver '" + entry.name + "' is already defined");
+  position_catalog().push_back(&entry);
 }
 
 const PositionSolverEntry* find_position_solver(std::string_view name) {

@@ -448,7 +448,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
 
   if (!urdf.empty()) {
     s.urdf = (fs::path(path).parent_path() / urdf).lexically_normal().string();
-    if (const std::string why = not_a_file(s.urdf); !why.empty()) f.fail(f.child("urdf"), "urdf", why);
+    if (const std::string missing = not_a_file(s.urdf); !missing.empty()) f.fail(f.child("urdf"), "urdf", missing);
   }
   s.validate();
   return s;

@@ -1,7 +1,8 @@
 #pragma once
 // A plug-in: a shared library (CMake MODULE) that adds solvers to ikbench without forking it
 // (`ikbench run|sweep|report|list|check-solver --plugin PATH.so`). It includes this header,
-// writes a SolverEntry per solver (ikb/solvers/solver_entry.hpp) and registers them:
+// writes a SolverEntry per solver (ikb/solvers/solver_entry.hpp) and registers them, and a
+// PositionSolverEntry per position solver of pose reaching (ikb/solvers/position_solver.hpp):
 //
 //   void register_my_solvers(ikb::PluginRegistry& r) { r.add(my_solver_entry()); }
 //   IKBENCH_PLUGIN(register_my_solvers)
@@ -13,13 +14,16 @@
 #include <cstdint>
 #include <string>
 
+#include "ikb/solvers/position_solver.hpp"
 #include "ikb/solvers/solver_entry.hpp"
 
 namespace ikb {
 
 // Bump whenever Solver, StepResult, SolverEntry, SolverContext, Problem, ParamSpec, ParamSet,
-// Status or PluginRegistry change layout or meaning: a plug-in is binary code against them.
-inline constexpr int kPluginInterfaceVersion = 2;  // 2: SolverEntry::step_ns (0.2.1)
+// Status, PositionSolver, PoseQuery, PoseOutcome, PositionSolverEntry, SerialChain or
+// PluginRegistry change layout or meaning: a plug-in is binary code against them.
+// 2: SolverEntry::step_ns (0.2.1); 3: position solvers (PluginRegistry::add_position, 0.3.0).
+inline constexpr int kPluginInterfaceVersion = 3;
 
 // The sizes and alignments a plug-in and its host must agree on (catches a mismatch of compiler
 // flags, e.g. -march=native changing Eigen's alignment, that the version number cannot).
@@ -27,7 +31,9 @@ constexpr std::uint64_t plugin_layout() {
   std::uint64_t h = 1469598103934665603ull;
   for (std::uint64_t v : {sizeof(Problem), alignof(Problem), sizeof(JointVec), alignof(JointVec),
                           sizeof(TaskJacobian), sizeof(SolverEntry), sizeof(SolverContext),
-                          sizeof(ParamSpec), sizeof(ParamSet), sizeof(StepResult), sizeof(std::string)})
+                          sizeof(ParamSpec), sizeof(ParamSet), sizeof(StepResult), sizeof(std::string),
+                          sizeof(PoseQuery), alignof(PoseQuery), sizeof(PoseOutcome), sizeof(PositionSolverEntry),
+                          sizeof(SerialChain), sizeof(Frame)})
     h = (h ^ v) * 1099511628211ull;
   return h;
 }
@@ -37,6 +43,7 @@ constexpr std::uint64_t plugin_layout() {
 class PluginRegistry {
  public:
   virtual void add(const SolverEntry& entry) = 0;
+  virtual void add_position(const PositionSolverEntry& entry) = 0;
 
  protected:
   ~PluginRegistry() = default;

@@ -4,7 +4,7 @@
 //
 //   ikbench-case 1
 //   id 3f2a9c0d11e4b7a5
-//   version 0.2.1
+//   version 0.3.0
 //   result done                 (or: failed)
 //   row dls,figure8,figure_eight,0.4,...,ok,62001,...   (sweep.csv after the swept values)
 //   timing dls,702.1,641        (sweep_timing.csv after case and the swept values)

@@ -36,9 +36,12 @@ std::string solver_sections();
 std::unique_ptr<Solver> make_solver(const Scenario& scenario, std::string_view name);
 
 // Pose reaching (task: pose_reaching). The position solvers: the in-house ones
-// (solvers/src/position_list.hpp), then KDL's. Every velocity solver of the catalog also takes
+// (solvers/src/position_list.hpp), then KDL's, then the plug-ins'. Every velocity solver of the catalog also takes
 // part, iterated by VelocityDriver.
 std::span<const PositionSolverEntry* const> position_solver_catalog();
+// Appends a plug-in's position solver (as add_solver). Throws InputError for a name either
+// catalog has.
+void add_position_solver(const PositionSolverEntry& entry);
 const PositionSolverEntry* find_position_solver(std::string_view name);
 // A position solver or a velocity solver: what a pose-reaching scenario's `solvers:` may name.
 bool is_pose_reaching_solver(std::string_view name);
