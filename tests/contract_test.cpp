@@ -10,6 +10,7 @@
 
 #include "ikb/contract/alloc_counter.hpp"
 #include "ikb/contract/contract.hpp"
+#include "ikb/contract/position_contract.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/runner/run.hpp"
 #include "test_solvers.hpp"
@@ -125,6 +126,39 @@ std::vector<std::string> all_solvers() {
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySolver, SolverContract, ::testing::ValuesIn(all_solvers()),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+// The position contract (pose reaching) on every entry of the position catalog: the in-house
+// solvers pass every check; KDL's LMA has no joint limits (its answers may leave them, and its
+// claim is then not a reach) and allocates inside KDL: reported, not hidden (check-solver fails it).
+std::vector<std::string> all_position_solvers() {
+  std::vector<std::string> names;
+  for (const auto* s : position_solver_catalog()) names.emplace_back(s->name);
+  return names;
+}
+
+class PositionContract : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PositionContract, PassesEveryCheck) {
+  const PositionSolverEntry& entry = *find_position_solver(GetParam());
+  const RobotModel model(IKB_MODELS_DIR "/kuka_lwr/scene.xml");
+  const auto checks = contract::run_position_contract(
+      contract::default_position_subject(entry, SolverContext{kLwrDof, test::kLwrUrdf}), model, "ee");
+  ASSERT_EQ(checks.size(), 7u);
+  for (const auto& c : checks) {
+    const bool lma_known = GetParam() == "kdl-lma" && (c.name == "answers" || c.name == "claims" || c.name == "heap allocations");
+    if (lma_known)
+      std::printf("%s: %s: %s (KDL's LMA, reported)\n", GetParam().c_str(), c.name.c_str(), c.figure.c_str());
+    else
+      EXPECT_NE(c.outcome, contract::Outcome::fail) << GetParam() << ": " << c.name << ": " << c.figure;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPositionSolver, PositionContract, ::testing::ValuesIn(all_position_solvers()),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            std::replace(n.begin(), n.end(), '-', '_');

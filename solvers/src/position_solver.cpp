@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "position_list.hpp"
@@ -45,6 +46,16 @@ JointVec mid_range(const JointVec& lower, const JointVec& upper) {
   for (Eigen::Index i = 0; i < lower.size(); ++i)
     mid(i) = bounded(lower(i), upper(i)) ? 0.5 * (lower(i) + upper(i)) : 0.0;
   return mid;
+}
+
+bool pose_reached(const PoseQuery& q, const JointVec& theta, Eigen::Matrix<double, 6, 1>& error) {
+  if (theta.size() != q.chain->dof() || !theta.allFinite()) {
+    error.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
+  error = pose_error(q.chain->forward(theta), q.target);
+  return (theta.array() >= q.lower.array()).all() && (theta.array() <= q.upper.array()).all() &&
+         q.tolerance.met(error);
 }
 
 }  // namespace ikb

@@ -137,6 +137,10 @@ with tempfile.TemporaryDirectory() as tmp:
            os.path.exists(os.path.join(tmp, "pose", "plugin-newton", "queries.csv")),
            "run: the plug-in position solver answers pose-reaching queries (exit %d, solve_rate %s: %s)"
            % (r.returncode, rate, r.stderr.strip()[-300:]))
+    r = ikbench("check-solver", "plugin-newton", "--plugin", args.position)
+    expect(r.returncode == 0 and "plug-in position solver" in r.stdout and "plugin-newton: pass" in r.stdout,
+           "check-solver runs the position contract on the plug-in's position solver (exit %d: %s)"
+           % (r.returncode, r.stdout.strip()[-400:]))
     refused(["run", pose, "--solver", "plugin-newton"], ["plugin-newton"],
             "without --plugin the position solver is unknown")
 

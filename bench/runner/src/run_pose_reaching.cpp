@@ -21,11 +21,6 @@ std::uint64_t query_seed(std::uint64_t seed, int i) {
   return z ^ (z >> 31);
 }
 
-bool within(const JointVec& q, const JointVec& lower, const JointVec& upper) {
-  return q.size() == lower.size() && q.allFinite() && (q.array() >= lower.array()).all() &&
-         (q.array() <= upper.array()).all();
-}
-
 // The query set: FK of `samples` postures drawn uniformly within the limits from `seed`.
 std::vector<Frame> pose_reaching_targets(const Scenario& sc, const SerialChain& chain, const JointLimits& limits) {
   std::vector<Frame> targets(static_cast<std::size_t>(sc.pose_reaching.samples));
@@ -82,16 +77,12 @@ RunResult run_pose_reaching(const Scenario& sc, const RobotModel& model, const s
     s.time_s = seconds;
     s.iterations = o.iterations;
     s.restarts = o.restarts;
+    Eigen::Matrix<double, 6, 1> e;
+    s.solved = pose_reached(query, theta, e);
+    s.position_error = e.head<3>().norm();
+    s.orientation_error = e.tail<3>().norm();
     const bool finite = theta.size() == n && theta.allFinite();
-    if (finite) {
-      const Eigen::Matrix<double, 6, 1> e = pose_error(chain.forward(theta), query.target);
-      s.position_error = e.head<3>().norm();
-      s.orientation_error = e.tail<3>().norm();
-      s.solved = within(theta, limits.lower, limits.upper) && pr.tolerance.met(e);
-    } else {
-      s.position_error = s.orientation_error = NAN;
-      if (diverged_at < 0) diverged_at = i;
-    }
+    if (!finite && diverged_at < 0) diverged_at = i;
     const Status status = s.solved ? Status::ok : finite ? Status::max_iter : Status::diverged;
     ++counts[static_cast<std::size_t>(status)];
     StepSample sample;

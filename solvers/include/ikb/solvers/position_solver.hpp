@@ -85,4 +85,9 @@ void random_posture(const JointVec& lower, const JointVec& upper, std::uint64_t&
 // The middle of each joint's range (0 for a joint without finite limits): the protocol's seed.
 JointVec mid_range(const JointVec& lower, const JointVec& upper);
 
+// Whether θ reaches the query's target: n finite values within [lower, upper] whose flange pose
+// meets the tolerance. `error` gets pose_error at θ (NaN if θ is not n finite values). The one
+// rule the runner and the contract judge every answer by.
+bool pose_reached(const PoseQuery& q, const JointVec& theta, Eigen::Matrix<double, 6, 1>& error);
+
 }  // namespace ikb
