@@ -147,7 +147,7 @@ TEST_P(PositionContract, PassesEveryCheck) {
   const PositionSolverEntry& entry = *find_position_solver(GetParam());
   const RobotModel model(IKB_MODELS_DIR "/kuka_lwr/scene.xml");
   const auto checks = contract::run_position_contract(
-      contract::default_position_subject(entry, SolverContext{kLwrDof, test::kLwrUrdf}), model, "ee");
+      contract::default_subject(entry, SolverContext{kLwrDof, test::kLwrUrdf}), model, "ee");
   ASSERT_EQ(checks.size(), 7u);
   for (const auto& c : checks) {
     const bool lma_known = GetParam() == "kdl-lma" && (c.name == "answers" || c.name == "claims" || c.name == "heap allocations");

@@ -48,6 +48,18 @@ Scenario small(const std::string& robot, int samples, const std::string& solver)
                                                   {"solver", solver}});
 }
 
+// A query on the model's chain: its limits, the mid-range seed, `iterations`, 100 s to go.
+PoseQuery query_on(const SerialChain& chain, const RobotModel& model, int iterations) {
+  PoseQuery q;
+  q.chain = &chain;
+  q.lower = model.limits().lower;
+  q.upper = model.limits().upper;
+  q.seed = mid_range(q.lower, q.upper);
+  q.max_iterations = iterations;
+  q.deadline = PoseClock::now() + std::chrono::seconds(100);
+  return q;
+}
+
 }  // namespace
 
 TEST(PoseReaching, EveryRobotHasItsScenario) { EXPECT_EQ(robots().size(), 4u); }
@@ -184,13 +196,7 @@ TEST(PoseReaching, BadQueriesFailCleanly) {
   const RobotModel& model = *shared_model(sc.model);
   const SerialChain chain = sim::model_chain(model, model.site_id(sc.site));
   BoundedLm lm{BoundedLmParams{}};
-  PoseQuery q;
-  q.chain = &chain;
-  q.lower = model.limits().lower;
-  q.upper = model.limits().upper;
-  q.seed = mid_range(q.lower, q.upper);
-  q.max_iterations = 2000;
-  q.deadline = PoseClock::now() + std::chrono::seconds(100);
+  PoseQuery q = query_on(chain, model, 2000);
   JointVec theta;
   q.target.p = Eigen::Vector3d(3, 0, 0);  // 3 m away: beyond the LWR's reach
   PoseOutcome o = lm.solve(q, theta);
@@ -232,38 +238,24 @@ TEST(PoseReaching, PositionSolversOnlyInPoseReaching) {
     for (const auto* e : position_solver_catalog()) EXPECT_NE(make_position_solver(small(robot, 1, e->name), e->name), nullptr);
 }
 
-// No heap allocation inside a query: bounded-lm and the driver around an allocation-free
-// velocity solver, over 50 queries each after one warm-up query (the runner's loop copies only
-// into storage sized before it).
-TEST(PoseReaching, QueriesDoNotAllocate) {
-  const Scenario sc = small("kuka_iiwa14", 1, "bounded-lm");
+// No heap allocation inside a query of the driver around an allocation-free velocity solver,
+// over 50 queries after one warm-up query (the position solvers' own check is the position
+// contract's, tests/contract_test.cpp).
+TEST(PoseReaching, DriverQueriesDoNotAllocate) {
+  const Scenario sc = small("kuka_iiwa14", 1, "qp-exact");
   const RobotModel& model = *shared_model(sc.model);
   const SerialChain chain = sim::model_chain(model, model.site_id(sc.site));
-  BoundedLm lm{BoundedLmParams{}};
   VelocityDriver driver(make_solver(sc, "qp-exact"), VelocityDriverParams{});
-  PoseQuery q;
-  q.chain = &chain;
-  q.lower = model.limits().lower;
-  q.upper = model.limits().upper;
-  q.seed = mid_range(q.lower, q.upper);
-  q.max_iterations = 500;
+  PoseQuery q = query_on(chain, model, 500);
   std::uint64_t rng = 11;
   JointVec posture, theta = q.seed;
-  for (PositionSolver* s : {static_cast<PositionSolver*>(&lm), static_cast<PositionSolver*>(&driver)}) {
+  std::size_t allocations = 0;
+  for (int k = 0; k < 51; ++k) {
     random_posture(q.lower, q.upper, rng, posture);
     q.target = chain.forward(posture);
-    q.deadline = PoseClock::now() + std::chrono::seconds(100);
-    s->solve(q, theta);  // warm-up
-    std::size_t allocations = 0;
-    for (int k = 0; k < 50; ++k) {
-      random_posture(q.lower, q.upper, rng, posture);
-      q.target = chain.forward(posture);
-      q.seed_rng = static_cast<std::uint64_t>(k);
-      q.deadline = PoseClock::now() + std::chrono::seconds(100);
-      contract::alloc_counter_start();
-      s->solve(q, theta);
-      allocations += contract::alloc_counter_stop();
-    }
-    EXPECT_EQ(allocations, 0u) << s->name();
+    contract::alloc_counter_start();
+    driver.solve(q, theta);
+    if (k > 0) allocations += contract::alloc_counter_stop();  // k = 0: the warm-up
   }
+  EXPECT_EQ(allocations, 0u);
 }

@@ -40,7 +40,7 @@ int check_position_solver(const CheckSolverOptions& o, const PositionSolverEntry
   const auto models = data_dir() / "models" / "kuka_lwr";
   std::string scene = (models / "scene.xml").string(), site = "ee";
   contract::PositionSubject subject =
-      contract::default_position_subject(entry, {7, (models / "kuka_lwr.urdf").string()});
+      contract::default_subject(entry, {7, (models / "kuka_lwr.urdf").string()});
   if (!o.scenario.empty()) {
     const Scenario sc = load_scenario(o.scenario);
     scene = sc.model;

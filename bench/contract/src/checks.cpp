@@ -31,12 +31,6 @@ bool bit_equal(const JointVec& a, const JointVec& b) {
 
 }  // namespace
 
-Subject default_subject(const SolverEntry& entry, const SolverContext& context) {
-  Subject s{&entry, ParamSet(entry.params), context};
-  check_params(entry.params, s.params);
-  if (entry.check) entry.check(s.params);
-  return s;
-}
 
 StepResult settled_step(const SolverEntry& entry, Solver& s, const Problem& p, JointVec& qdot) {
   s.reset();

@@ -50,13 +50,6 @@ struct Queries {
 
 }  // namespace
 
-PositionSubject default_position_subject(const PositionSolverEntry& entry, const SolverContext& context) {
-  PositionSubject s{&entry, ParamSet(entry.params), context};
-  check_params(entry.params, s.params);
-  if (entry.check) entry.check(s.params);
-  return s;
-}
-
 std::vector<Check> run_position_contract(const PositionSubject& s, const RobotModel& model, const std::string& site) {
   const SerialChain chain = sim::model_chain(model, model.site_id(site));
   Queries queries(chain, model);

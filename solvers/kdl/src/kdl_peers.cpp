@@ -222,10 +222,7 @@ std::vector<ParamSpec> kdl_params() {
           integer_param("lma_maxiter", 500, 1, 1000000, "", "kdl-lma: iterations of one CartToJnt call (KDL's default)")};
 }
 
-namespace {
-
-template <class Peer>
-std::unique_ptr<Solver> make_peer(const ParamSet& ps, const SolverContext& ctx) {
+KdlParams kdl_params_of(const ParamSet& ps, const SolverContext& ctx) {
   if (ctx.urdf.empty())
     throw InputError("the KDL peers need the robot's URDF: the scenario needs a `urdf:` key (path relative to the scenario file)");
   KdlParams p;
@@ -235,10 +232,22 @@ std::unique_ptr<Solver> make_peer(const ParamSet& ps, const SolverContext& ctx) 
   p.tip = ps.text("tip");
   p.lambda = ps.number("lambda");
   p.nso_alpha = ps.number("nso_alpha");
-  auto peer = std::make_unique<Peer>(p);
-  if (ctx.dof != 0 && peer->dof() != ctx.dof)
+  return p;
+}
+
+void check_chain_dof(const KdlParams& p, int chain_dof, const SolverContext& ctx) {
+  if (ctx.dof != 0 && chain_dof != ctx.dof)
     throw ParamError("tip", "the chain '" + p.base + "' -> '" + p.tip + "' in " + p.urdf + " has " +
-                                std::to_string(peer->dof()) + " joints, the model " + std::to_string(ctx.dof));
+                                std::to_string(chain_dof) + " joints, the model " + std::to_string(ctx.dof));
+}
+
+namespace {
+
+template <class Peer>
+std::unique_ptr<Solver> make_peer(const ParamSet& ps, const SolverContext& ctx) {
+  const KdlParams p = kdl_params_of(ps, ctx);
+  auto peer = std::make_unique<Peer>(p);
+  check_chain_dof(p, peer->dof(), ctx);
   return peer;
 }
 

@@ -21,17 +21,9 @@ KDL::Frame to_kdl(const Frame& f) {
 
 // The chain of the context's URDF with the `kdl` section's base and tip, checked against n.
 KDL::Chain context_chain(const ParamSet& ps, const SolverContext& ctx) {
-  if (ctx.urdf.empty())
-    throw InputError("the KDL solvers need the robot's URDF: the scenario needs a `urdf:` key (path relative to the scenario file)");
-  KdlParams p;
-  p.urdf = ctx.urdf;
-  p.tip_offset = ctx.tip_offset;
-  p.base = ps.text("base");
-  p.tip = ps.text("tip");
+  const KdlParams p = kdl_params_of(ps, ctx);
   KDL::Chain chain = kdl_chain_from_urdf(p);
-  if (ctx.dof != 0 && static_cast<int>(chain.getNrOfJoints()) != ctx.dof)
-    throw ParamError("tip", "the chain '" + p.base + "' -> '" + p.tip + "' in " + p.urdf + " has " +
-                                std::to_string(chain.getNrOfJoints()) + " joints, the model " + std::to_string(ctx.dof));
+  check_chain_dof(p, static_cast<int>(chain.getNrOfJoints()), ctx);
   return chain;
 }
 

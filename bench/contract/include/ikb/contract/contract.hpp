@@ -24,16 +24,25 @@ struct Check {
   std::string threshold;  // what passes ("< 1e-06"), or why it was skipped
 };
 
-// The solver under test: its entry, checked parameter values and robot facts. make() builds a
-// fresh instance (the determinism check compares two).
-struct Subject {
-  const SolverEntry* entry = nullptr;
+// The solver under test: its entry (a SolverEntry, or a PositionSolverEntry for the position
+// contract), checked parameter values and robot facts. make() builds a fresh instance (the
+// determinism checks compare two).
+template <class Entry>
+struct SubjectOf {
+  const Entry* entry = nullptr;
   ParamSet params;
   SolverContext context;
-  std::unique_ptr<Solver> make() const { return entry->make(params, context); }
+  auto make() const { return entry->make(params, context); }
 };
+using Subject = SubjectOf<SolverEntry>;
 // The entry with its declared defaults (the scenario loader's ParamSet for an empty section).
-Subject default_subject(const SolverEntry& entry, const SolverContext& context);
+template <class Entry>
+SubjectOf<Entry> default_subject(const Entry& entry, const SolverContext& context) {
+  SubjectOf<Entry> s{&entry, ParamSet(entry.params), context};
+  check_params(entry.params, s.params);
+  if (entry.check) entry.check(s.params);
+  return s;
+}
 
 // The problems a run would build on the arm of `scene` (a 7-joint MJCF: the paper's H).
 class RobotProblems {

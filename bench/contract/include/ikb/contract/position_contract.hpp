@@ -14,15 +14,7 @@
 
 namespace ikb::contract {
 
-struct PositionSubject {
-  const PositionSolverEntry* entry = nullptr;
-  ParamSet params;
-  SolverContext context;
-  std::unique_ptr<PositionSolver> make() const { return entry->make(params, context); }
-};
-
-// The entry with its declared defaults.
-PositionSubject default_position_subject(const PositionSolverEntry& entry, const SolverContext& context);
+using PositionSubject = SubjectOf<PositionSolverEntry>;  // default_subject(entry, context) makes one
 
 // The checks, in table order, on the model's chain to `site`:
 //   answers       200 queries: every θ n finite values within the limits

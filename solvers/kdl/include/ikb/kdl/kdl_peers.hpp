@@ -77,6 +77,10 @@ struct KdlParams {
 
 // The `kdl` section's parameters, shared by every KDL entry (velocity and position).
 std::vector<ParamSpec> kdl_params();
+// KdlParams from the section's checked values and the robot's facts; InputError without a URDF.
+KdlParams kdl_params_of(const ParamSet& ps, const SolverContext& ctx);
+// ParamError (tip) when the chain's joint count is not the model's (ctx.dof; 0 = unknown).
+void check_chain_dof(const KdlParams& p, int chain_dof, const SolverContext& ctx);
 
 // The KDL peers' catalog entries (kdl-pinv, kdl-wdls, kdl-nso), in that order.
 std::span<const SolverEntry* const> kdl_solvers();
