@@ -32,7 +32,8 @@ ArmReach compute_arm_reach(const mjModel* m, int site) {
   };
   for (int start = 0; start < 32; ++start) {
     for (int j = 0; j < n; ++j) {
-      const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1];
+      // an unlimited hinge (continuous joint) is drawn over one turn
+      const double lo = m->jnt_limited[j] ? m->jnt_range[2 * j] : -M_PI, hi = m->jnt_limited[j] ? m->jnt_range[2 * j + 1] : M_PI;
       d->qpos[j] = start == 0 ? std::clamp(0.0, lo, hi) : std::uniform_real_distribution<double>(lo, hi)(rng);
     }
     double current = distance(), reach_step = 0.05;
@@ -50,7 +51,8 @@ ArmReach compute_arm_reach(const mjModel* m, int site) {
       const Eigen::VectorXd step = jac.transpose() * a.ldlt().solve(reach_step * r.normalized());
       for (int j = 0; j < n; ++j) {
         previous[static_cast<std::size_t>(j)] = d->qpos[j];
-        d->qpos[j] = std::clamp(d->qpos[j] + step(j), m->jnt_range[2 * j], m->jnt_range[2 * j + 1]);
+        d->qpos[j] = m->jnt_limited[j] ? std::clamp(d->qpos[j] + step(j), m->jnt_range[2 * j], m->jnt_range[2 * j + 1])
+                                       : d->qpos[j] + step(j);
       }
       const double next = distance();
       if (next > current) {

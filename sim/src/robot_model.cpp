@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <mutex>
+#include <sstream>
 
 #include "ikb/core/error.hpp"
 
@@ -21,7 +25,18 @@ std::string join(const std::vector<std::string>& names) {
 
 void RobotModel::Deleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
 
+namespace {
+// MuJoCo's default warning handler appends to MUJOCO_LOG.TXT in the working folder: warnings go
+// to stderr instead, one line each (installed before the first model is loaded).
+void mujoco_warning(const char* msg) { std::fprintf(stderr, "ikbench: MuJoCo warning: %s\n", msg); }
+void route_mujoco_warnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = mujoco_warning; });
+}
+}  // namespace
+
 RobotModel::RobotModel(const std::string& mjcf_path) : path_(mjcf_path) {
+  route_mujoco_warnings();
   std::array<char, 1024> err{};
   model_.reset(mj_loadXML(mjcf_path.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
   if (!model_) {
@@ -34,6 +49,7 @@ RobotModel::RobotModel(const std::string& mjcf_path) : path_(mjcf_path) {
 }
 
 RobotModel::RobotModel(const std::string& label, const std::string& mjcf_text) : path_(label) {
+  route_mujoco_warnings();
   // MuJoCo 2.2.2 reads text through its virtual file system only.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -63,11 +79,12 @@ void RobotModel::check() {
   for (int j = 0; j < n; ++j) {
     const char* name = mj_id2name(m, mjOBJ_JOINT, j);
     joint_names_.emplace_back(name ? name : "joint" + std::to_string(j));
-    if (m->jnt_type[j] != mjJNT_HINGE || !m->jnt_limited[j])
+    if (m->jnt_type[j] != mjJNT_HINGE)
       throw InputError(mjcf_path + ": joint " + joint_names_.back() +
-                       ": must be a hinge with limited=\"true\" and a range");
-    limits_.lower(j) = m->jnt_range[2 * j];
-    limits_.upper(j) = m->jnt_range[2 * j + 1];
+                       ": must be a hinge (limited=\"true\" with a range, or limited=\"false\": unbounded)");
+    // an unlimited hinge (a URDF continuous joint) has no position limits: ±inf
+    limits_.lower(j) = m->jnt_limited[j] ? m->jnt_range[2 * j] : -INFINITY;
+    limits_.upper(j) = m->jnt_limited[j] ? m->jnt_range[2 * j + 1] : INFINITY;
   }
 
   const int vel = mj_name2id(m, mjOBJ_NUMERIC, "velocity_limit");
@@ -80,6 +97,10 @@ void RobotModel::check() {
       throw InputError(mjcf_path + ": custom/numeric velocity_limit: every entry must be > 0");
   }
 
+  if (const int t = mj_name2id(m, mjOBJ_TEXT, "ikb_massless_links"); t >= 0) {
+    std::istringstream names(std::string(m->text_data + m->text_adr[t]));  // NUL-terminated
+    for (std::string name; names >> name;) massless_.push_back(name);
+  }
   moving_.assign(static_cast<std::size_t>(m->nsite), {});
   for (int s = 0; s < m->nsite; ++s)
     for (int b = m->site_bodyid[s]; b > 0; b = m->body_parentid[b])

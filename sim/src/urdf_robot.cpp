@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -78,22 +80,43 @@ struct Inertia {
   }
 };
 
-// One moving body of the scene: the child link of a revolute joint, with the links fixed to it.
+// One moving body of the scene: the child link of a revolute or continuous joint, with the links
+// held fixed to it.
 struct Body {
   std::string link, joint;
   Isometry3d in_parent;  // the link's frame in the previous body's (or the world's)
   Vector3d axis;         // unit, in the link's frame
+  bool limited;          // false: continuous (no position range)
   double lower, upper, velocity;
   Inertia inertia;
 };
 
-// Adds the inertials of `link` and of every link fixed below it (not through a moving joint).
-void add_fixed_subtree(const urdf::Link& link, const Isometry3d& body_from_link, Inertia& out) {
+// The motion of a joint held at `value` (rad or m): a rotation or a translation along its axis;
+// identity for fixed, floating and planar joints (held at their origin).
+Isometry3d held_motion(const urdf::Joint& j, double value) {
+  const Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  Isometry3d m = Isometry3d::Identity();
+  if (axis.norm() < 1e-12 || value == 0) return m;
+  if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS)
+    m.linear() = Eigen::AngleAxisd(value, axis.normalized()).toRotationMatrix();
+  else if (j.type == urdf::Joint::PRISMATIC)
+    m.translation() = value * axis.normalized();
+  return m;
+}
+
+// Adds the inertials of `link` and of every link below it down to the next moving joint of the
+// chain (`on_chain`), each joint off the chain held at its `held` value (0 if none).
+void add_held_subtree(const urdf::Link& link, const Isometry3d& body_from_link, const std::map<std::string, bool>& on_chain,
+                      const std::map<std::string, double>& held, Inertia& out) {
   if (link.inertial) out.add(*link.inertial, body_from_link);
-  for (const auto& child : link.child_links)
-    if (child->parent_joint && child->parent_joint->type == urdf::Joint::FIXED)
-      add_fixed_subtree(*child, body_from_link * pose(child->parent_joint->parent_to_joint_origin_transform),
-                        out);
+  for (const auto& child : link.child_links) {
+    const auto& j = child->parent_joint;
+    if (!j || (on_chain.count(j->name) && j->type != urdf::Joint::FIXED)) continue;
+    const auto v = held.find(j->name);
+    add_held_subtree(*child, body_from_link * pose(j->parent_to_joint_origin_transform) *
+                                 held_motion(*j, v == held.end() ? 0.0 : v->second),
+                     on_chain, held, out);
+  }
 }
 
 // urdfdom reports why it rejects a file through console_bridge (stderr by default): keep the
@@ -137,27 +160,60 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
                      "' (every revolute joint needs <limit lower= upper= effort= velocity=>)");
   const urdf::LinkConstSharedPtr ee = model->getLink(spec.ee_link);
   if (!ee) throw InputError(file + ": ee_link: link '" + spec.ee_link + "' not in the URDF; links: " + link_list(*model));
+  const std::string base = spec.base_link.empty() ? model->getRoot()->name : spec.base_link;
+  if (!model->getLink(base))
+    throw InputError(file + ": base_link: link '" + base + "' not in the URDF; links: " + link_list(*model));
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(spec.ee_offset(k)) || std::abs(spec.ee_offset(k)) > 100)
+      throw InputError(file + ": ee_offset[" + std::to_string(k) + "]: must be finite and within 100 m, got " +
+                       num(spec.ee_offset(k)));
 
   UrdfArm arm;
-  arm.root_link = model->getRoot()->name;
-  // The chain root -> ee_link, walked up from ee_link.
+  arm.root_link = base;
+  // The chain base -> ee_link, walked up from ee_link; a walk longer than the links is a cycle.
   std::vector<urdf::JointConstSharedPtr> chain;
-  for (urdf::LinkConstSharedPtr l = ee; l->parent_joint; l = model->getLink(l->parent_joint->parent_link_name))
+  std::string walked;
+  for (urdf::LinkConstSharedPtr l = ee; l->name != base; l = model->getLink(l->parent_joint->parent_link_name)) {
+    if (!l->parent_joint)
+      throw InputError(file + ": base_link: '" + base + "' is not above ee_link '" + spec.ee_link +
+                       "' (the path from ee_link up to the root '" + model->getRoot()->name + "' does not pass it)");
+    walked += (walked.empty() ? "" : ", ") + l->parent_joint->name;
+    if (chain.size() > model->links_.size())
+      throw InputError(file + ": the joints form a cycle (walking up from '" + spec.ee_link + "': " + walked + ")");
     chain.insert(chain.begin(), l->parent_joint);
+  }
   std::map<std::string, bool> on_chain;
   for (const auto& j : chain) on_chain[j->name] = true;
-  for (const auto& j : chain)
-    if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::FIXED) {
-      const std::string why = j->type == urdf::Joint::CONTINUOUS
-                                  ? "has no position range; ikbench needs revolute joints with <limit lower= upper=>"
-                                  : "is not supported; the chain may hold revolute and fixed joints only";
-      throw InputError(file + ": joint '" + j->name + "': type " + joint_type(j->type) + " " + why);
-    }
+  for (const auto& j : chain) {
+    if (j->mimic)
+      throw InputError(file + ": joint '" + j->name + "' mimics '" + j->mimic->joint_name +
+                       "' and lies on the chain '" + base + "' -> '" + spec.ee_link +
+                       "': ikbench does not model coupled joints; choose an ee_link above it or make it fixed");
+    if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::FIXED)
+      throw InputError(file + ": joint '" + j->name + "': type " + joint_type(j->type) +
+                       " is not supported on the chain; it may hold revolute, continuous and fixed joints only");
+    const auto& t = j->parent_to_joint_origin_transform.position;
+    for (double v : {t.x, t.y, t.z})
+      if (!std::isfinite(v) || std::abs(v) > 1000)
+        throw InputError(file + ": joint '" + j->name + "': origin xyz must be finite and within 1000 m, got " +
+                         num(v));
+  }
+  // Joints off the chain are held: at 0, or at their fixed_joints value (checked here).
   for (const auto& [name, j] : model->joints_)
-    if (j->type != urdf::Joint::FIXED && !on_chain.count(name))
-      throw InputError(file + ": joint '" + name + "' (" + joint_type(j->type) + ", link '" + j->child_link_name +
-                       "') is not on the chain '" + arm.root_link + "' -> '" + spec.ee_link +
-                       "': the arm must be a serial chain (only fixed joints may branch off it)");
+    if (j->type != urdf::Joint::FIXED && !on_chain.count(name)) arm.held.push_back(name);
+  for (const auto& [name, value] : spec.fixed_joints) {
+    const urdf::JointConstSharedPtr j = model->getJoint(name);
+    const std::string at = file + ": fixed_joints." + name + ": ";
+    if (!j) throw InputError(at + "no such joint in the URDF");
+    if (on_chain.count(name))
+      throw InputError(at + "the joint lies on the chain '" + base + "' -> '" + spec.ee_link + "' (it moves; only joints off it are held)");
+    if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::PRISMATIC)
+      throw InputError(at + "a " + joint_type(j->type) + " joint has no value to hold");
+    if (!std::isfinite(value) || (j->type != urdf::Joint::CONTINUOUS && j->limits &&
+                                  (value < j->limits->lower || value > j->limits->upper)))
+      throw InputError(at + num(value) + " is outside the joint's limits [" +
+                       (j->limits ? num(j->limits->lower) + ", " + num(j->limits->upper) : std::string("?")) + "]");
+  }
 
   std::vector<Body> bodies;
   Isometry3d since_body = Isometry3d::Identity();  // fixed joints since the last moving body
@@ -174,18 +230,25 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
     b.axis = Vector3d(j->axis.x, j->axis.y, j->axis.z);
     if (!(b.axis.norm() > 1e-12)) throw InputError(file + ": joint '" + j->name + "': axis must be a non-zero vector");
     b.axis.normalize();
-    if (!j->limits || !(j->limits->lower < j->limits->upper))
+    b.limited = j->type == urdf::Joint::REVOLUTE;
+    if (b.limited && (!j->limits || !(j->limits->lower < j->limits->upper)))
       throw InputError(file + ": joint '" + j->name + "': limit: lower must be < upper (rad)");
+    if (!j->limits)
+      throw InputError(file + ": joint '" + j->name + "': continuous joint needs <limit velocity=> (rad/s): the "
+                       "velocity bounds of eq. 10 use it");
     if (!(j->limits->velocity > 0))
       throw InputError(file + ": joint '" + j->name + "': limit: velocity must be > 0 (rad/s), got " +
                        num(j->limits->velocity));
-    b.lower = j->limits->lower;
-    b.upper = j->limits->upper;
+    b.lower = b.limited ? j->limits->lower : -INFINITY;
+    b.upper = b.limited ? j->limits->upper : INFINITY;
     b.velocity = j->limits->velocity;
-    add_fixed_subtree(*model->getLink(b.link), Isometry3d::Identity(), b.inertia);
-    if (!(b.inertia.mass > 0))
-      throw InputError(file + ": link '" + b.link + "' (moved by joint '" + j->name +
-                       "'): no mass; MuJoCo needs an <inertial> with mass > 0 on it or on a link fixed to it");
+    add_held_subtree(*model->getLink(b.link), Isometry3d::Identity(), on_chain, spec.fixed_joints, b.inertia);
+    if (!(b.inertia.mass > 0)) {  // a placeholder, so that MuJoCo compiles; no run uses it
+      arm.massless.push_back(b.link);
+      b.inertia = Inertia{};
+      b.inertia.mass = 1e-3;
+      b.inertia.inertia = 1e-6 * Matrix3d::Identity();
+    }
     bodies.push_back(b);
     arm.joints.push_back(j->name);
     since_body = Isometry3d::Identity();
@@ -228,8 +291,9 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
     out += indent + "<body name=\"" + b.link + "\" pos=\"" + vec(p) + "\" quat=\"" + num(q.w()) + " " + num(q.x()) +
            " " + num(q.y()) + " " + num(q.z()) + "\">\n";
     indent += "  ";
-    out += indent + "<joint name=\"" + b.joint + "\" type=\"hinge\" axis=\"" + vec(b.axis) + "\" limited=\"true\" range=\"" +
-           num(b.lower) + " " + num(b.upper) + "\"/>\n";
+    out += indent + "<joint name=\"" + b.joint + "\" type=\"hinge\" axis=\"" + vec(b.axis) +
+           (b.limited ? "\" limited=\"true\" range=\"" + num(b.lower) + " " + num(b.upper) + "\"/>\n"
+                      : std::string("\" limited=\"false\"/>\n"));
     const Matrix3d& i = b.inertia.inertia;
     out += indent + "<inertial pos=\"" + vec(b.inertia.com) + "\" mass=\"" + num(b.inertia.mass) + "\" fullinertia=\"" +
            num(i(0, 0)) + " " + num(i(1, 1)) + " " + num(i(2, 2)) + " " + num(i(0, 1)) + " " + num(i(0, 2)) + " " +
@@ -249,23 +313,46 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
     if (k) out += ' ';
     out += num(bodies[static_cast<std::size_t>(k)].velocity);
   }
-  out += "\"/>\n  </custom>\n</mujoco>\n";
+  out += "\"/>\n";
+  if (!arm.massless.empty()) {  // RobotModel::massless_links(): kinematic runs only
+    std::string names;
+    for (const auto& l : arm.massless) names += (names.empty() ? "" : " ") + l;
+    out += "    <text name=\"ikb_massless_links\" data=\"" + names + "\"/>\n";
+  }
+  out += "  </custom>\n</mujoco>\n";
   arm.mjcf = out;
   return arm;
 }
 
 std::string urdf_model_key(const UrdfRobotSpec& spec) {
-  return "urdf:" + spec.urdf + "|" + spec.ee_link + "|" + vec(spec.ee_offset);
+  std::string held;
+  for (const auto& [name, value] : spec.fixed_joints) held += (held.empty() ? "" : ";") + name + "=" + num(value);
+  return "urdf:" + spec.urdf + "|" + spec.ee_link + "|" + vec(spec.ee_offset) + "|" + spec.base_link + "|" + held;
 }
 
 bool parse_urdf_model_key(const std::string& key, UrdfRobotSpec& spec) {
   if (key.rfind("urdf:", 0) != 0) return false;
-  const std::size_t b = key.rfind('|'), a = b == std::string::npos ? b : key.rfind('|', b - 1);
-  if (a == std::string::npos || a < 5) return false;
-  spec.urdf = key.substr(5, a - 5);
-  spec.ee_link = key.substr(a + 1, b - a - 1);
-  std::istringstream offset(key.substr(b + 1));
-  return static_cast<bool>(offset >> spec.ee_offset.x() >> spec.ee_offset.y() >> spec.ee_offset.z());
+  // the file (which may hold '|') is what stands before the last four fields
+  std::size_t cut[4];
+  std::size_t end = key.size();
+  for (auto& c : cut) {
+    c = end == 0 ? std::string::npos : key.rfind('|', end - 1);
+    if (c == std::string::npos || c < 5) return false;
+    end = c;
+  }
+  spec.urdf = key.substr(5, cut[3] - 5);
+  spec.ee_link = key.substr(cut[3] + 1, cut[2] - cut[3] - 1);
+  spec.base_link = key.substr(cut[1] + 1, cut[0] - cut[1] - 1);
+  std::istringstream offset(key.substr(cut[2] + 1, cut[1] - cut[2] - 1));
+  if (!(offset >> spec.ee_offset.x() >> spec.ee_offset.y() >> spec.ee_offset.z())) return false;
+  spec.fixed_joints.clear();
+  std::istringstream held(key.substr(cut[0] + 1));
+  for (std::string item; std::getline(held, item, ';');) {
+    const std::size_t eq = item.rfind('=');
+    if (eq == std::string::npos) return false;
+    spec.fixed_joints[item.substr(0, eq)] = std::strtod(item.c_str() + eq + 1, nullptr);
+  }
+  return true;
 }
 
 }  // namespace ikb

@@ -1,4 +1,5 @@
 // The contract's problems: what the runner's step builder would make on the paper's arm.
+#include <cmath>
 #include <Eigen/Dense>
 
 #include "ikb/contract/contract.hpp"
@@ -33,11 +34,16 @@ Problem RobotProblems::at(const JointVec& theta, const Eigen::Vector3d& v, bool 
   return p;
 }
 
+double RobotProblems::span(int i) const {
+  const double upper = model_.limits().upper(i);
+  return std::isfinite(upper) ? upper : M_PI;  // a continuous joint: one turn
+}
+
 JointVec RobotProblems::regular_posture(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-0.7, 0.7);
   for (;;) {
     JointVec q(dof());
-    for (int i = 0; i < dof(); ++i) q(i) = u(rng) * model_.limits().upper(i);
+    for (int i = 0; i < dof(); ++i) q(i) = u(rng) * span(i);
     const Problem p = at(q, Eigen::Vector3d::Zero());
     Eigen::JacobiSVD<Eigen::MatrixXd> svd{Eigen::MatrixXd(p.J)};
     if (svd.singularValues().minCoeff() > 0.15) return q;
@@ -47,7 +53,7 @@ JointVec RobotProblems::regular_posture(std::mt19937_64& rng) {
 JointVec RobotProblems::any_posture(std::mt19937_64& rng) const {
   std::uniform_real_distribution<double> u(-0.99, 0.99);
   JointVec q(dof());
-  for (int i = 0; i < dof(); ++i) q(i) = u(rng) * model_.limits().upper(i);
+  for (int i = 0; i < dof(); ++i) q(i) = u(rng) * span(i);
   return q;
 }
 

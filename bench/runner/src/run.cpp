@@ -25,7 +25,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
 
   Problem p = builder.initial_problem();
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
-  const bool mass = sc.h_mode == HMode::mass;
+  const bool mass = sc.h_mode == HMode::mass, massless = !model.massless_links().empty();
   JointVec theta = sc.initial_posture, qdot = JointVec::Zero(model.dof()), out;
   const StepKinematics& k = builder.kinematics();
 
@@ -42,7 +42,8 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     if (accel && !rec.velocity_bounded(qdot, t)) break;
     // ½θ̇ᵀM(θ)θ̇: with H = M(θ) at the velocity level the builder has M in p.H, else from the
     // body velocities (no M needed)
-    const double ke_true = mass && !accel ? 0.5 * qdot.dot(p.H * qdot) : data.kinetic_energy(qdot);
+    // (NaN when the model's inertias are placeholders: a URDF without <inertial>)
+    const double ke_true = massless ? NAN : mass && !accel ? 0.5 * qdot.dot(p.H * qdot) : data.kinetic_energy(qdot);
     const double ke = mass ? ke_true : 0.5 * qdot.dot(H_fixed * qdot);
     rec.record(t, theta, qdot, k.r, k.rd, ke, ke_true, k.rot_error);
 

@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <set>
 
 #include "ikb/core/error.hpp"
 #include "ikb/runner/registry.hpp"
@@ -38,6 +41,34 @@ std::string not_a_solver_for(const std::string& name, Task task) {
 }
 
 bool positive(double v) { return v > 0; }
+
+// `fixed_joints: {name: value, ...}` (robot: only): the joints off the chain held at a value.
+void read_fixed_joints(YamlFields& f, const std::string& file, std::map<std::string, double>& out) {
+  const YAML::Node node = f.child("fixed_joints");
+  if (!node.IsMap()) f.fail(node, "fixed_joints", "must be a mapping of joint names to values (rad or m)");
+  YamlFields j(node, file, "fixed_joints.");
+  for (const auto& kv : node) {
+    const std::string name = kv.first.Scalar();
+    if (name.find_first_of("|;=") != std::string::npos)
+      j.fail(kv.first, name, "a joint name with '|', ';' or '=' cannot be held here");
+    double v = 0;
+    j.number(name, v, [](double) { return true; }, "a finite number (rad or m)");
+    out[name] = v;
+  }
+  j.finish();
+}
+
+// Once per URDF: its moving links without <inertial>, on stderr.
+void warn_massless(const std::string& urdf, const std::vector<std::string>& links) {
+  static std::mutex m;
+  static std::set<std::string> warned;
+  std::lock_guard lock(m);
+  if (!warned.insert(urdf).second) return;
+  std::string names;
+  for (const auto& l : links) names += (names.empty() ? "'" : ", '") + l + "'";
+  std::fprintf(stderr, "ikbench: warning: %s: no <inertial> on %s: kinematic runs only (kinetic energy with H; the "
+               "*_true metrics are null; H: mass and mode: dynamic refused)\n", urdf.c_str(), names.c_str());
+}
 bool non_negative(double v) { return v >= 0; }
 bool any(double) { return true; }
 
@@ -322,16 +353,19 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     if (urdf_robot.ee_link.empty())
       f.fail(f.child("robot"), "ee_link", "required with robot: the URDF link whose frame carries the flange");
     JointVec offset = JointVec::Zero(3);
-    f.vector("ee_offset", offset, any, "finite numbers in m, the flange in ee_link's frame");
+    f.vector("ee_offset", offset, [](double v) { return std::abs(v) <= 100; },
+             "finite numbers within 100 m, the flange in ee_link's frame");
     urdf_robot.ee_offset = offset;
+    f.string("base_link", urdf_robot.base_link);
+    if (f.has("fixed_joints")) read_fixed_joints(f, path, urdf_robot.fixed_joints);
     s.model = urdf_model_key(urdf_robot);
     s.urdf = urdf_robot.urdf;
     s.ee_link = urdf_robot.ee_link;
     s.ee_offset = {offset(0), offset(1), offset(2)};
   } else {
     if (model.empty()) f.fail(root, "model", "required: path of the MJCF scene (or robot: a URDF), relative to this file");
-    for (const char* key : {"ee_link", "ee_offset"})
-      if (f.has(key)) f.fail(f.child(key), key, "only with robot: (a URDF); a model: scene has its own site");
+    for (const char* key : {"ee_link", "ee_offset", "base_link", "fixed_joints"})
+      if (f.has(key)) f.fail(f.child(key), key, "only with robot: (a URDF); a model: scene has its own site and chain");
     s.model = (fs::path(path).parent_path() / model).lexically_normal().string();
     if (const std::string why = not_a_file(s.model); !why.empty()) f.fail(f.child("model"), "model", why);
   }
@@ -423,6 +457,16 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     s.dynamic.substeps = static_cast<int>(substeps);
     d.finish();
   }
+  if (!robot->massless_links().empty()) {  // a URDF without <inertial> there: kinematic, H only
+    const std::string links = "link '" + robot->massless_links().front() + "'" +
+                              (robot->massless_links().size() > 1 ? " (and " + std::to_string(robot->massless_links().size() - 1) + " more)" : "");
+    if (s.h_mode == HMode::mass)
+      f.fail(f.child("H"), "H", "mass needs the links' inertias; " + links + " of " + s.urdf +
+                                    " has no <inertial> (use identity or n numbers)");
+    if (s.mode == Mode::dynamic)
+      f.fail(f.child("mode"), "mode", "dynamic needs the links' masses; " + links + " of " + s.urdf + " has no <inertial>");
+    warn_massless(s.urdf, robot->massless_links());
+  }
   if (s.mode == Mode::dynamic && !s.ee_link.empty())
     f.fail(f.child("mode"), "mode", "dynamic needs the joint servos of an MJCF scene; a robot: URDF has none "
                                     "(use mode: kinematic, or write a scene with <general> servos and give model:)");
@@ -442,7 +486,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   f.finish();
   if (!s.ee_link.empty()) {  // the KDL peers' chain: the URDF's root to ee_link, unless given
     ParamSet& kdl = s.solver_params.find("kdl")->second;
-    if (!kdl.given("base")) kdl.set_text("base", read_urdf_arm(urdf_robot).root_link, false);
+    if (!kdl.given("base")) kdl.set_text("base", read_urdf_arm(urdf_robot).root_link, false);  // base_link or the root
     if (!kdl.given("tip")) kdl.set_text("tip", s.ee_link, false);
   }
 

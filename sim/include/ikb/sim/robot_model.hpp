@@ -16,8 +16,8 @@ namespace ikb {
 class RobotModel {
  public:
   // Loads an MJCF file. Throws InputError with MuJoCo's message and the file if it cannot be
-  // loaded, or if the model is not a chain of n hinge joints (kMinDof ≤ n ≤ kMaxDof) with limits
-  // and a custom numeric `velocity_limit` of size n.
+  // loaded, or if the model is not a chain of n hinge joints (kMinDof ≤ n ≤ kMaxDof; limited, or
+  // unlimited: position limits ±inf) and a custom numeric `velocity_limit` of size n.
   explicit RobotModel(const std::string& mjcf_path);
   // Compiles MJCF text (a scene generated from a URDF); `label` names it in messages and path().
   RobotModel(const std::string& label, const std::string& mjcf_text);
@@ -37,6 +37,9 @@ class RobotModel {
   std::vector<std::string> site_names() const;
   // The shoulder and stretched reach of the site `ee` (arm_reach.hpp; NaN without that site).
   const ArmReach& reach() const { return reach_; }
+  // Moving links whose inertia is a placeholder (a URDF without <inertial> there: the scene's
+  // custom text `ikb_massless_links`): M(θ) means nothing, so kinematic runs use H only.
+  const std::vector<std::string>& massless_links() const { return massless_; }
 
  private:
   struct Deleter {
@@ -48,6 +51,7 @@ class RobotModel {
   JointLimits limits_;
   std::vector<std::string> joint_names_;
   std::vector<std::array<bool, kMaxDof>> moving_;  // per site
+  std::vector<std::string> massless_;
   ArmReach reach_;
 };
 

@@ -64,6 +64,8 @@ class RobotProblems {
   const RobotModel& model() const { return model_; }
 
  private:
+  // The upper limit of joint i, the scale of its draws (π for a joint without limits).
+  double span(int i) const;
   RobotModel model_;
   RobotData data_;
   int ee_;
