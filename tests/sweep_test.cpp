@@ -227,6 +227,25 @@ TEST(Sweep, CaseIdsDependOnTheCaseNotOnHowTheGridIsWritten) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
 }
 
+// `solver: [all]` is every solver of the catalog, in catalog order (with the position solvers
+// first for pose reaching); names beside it are kept once.
+TEST(Sweep, SolverAllIsTheCatalog) {
+  const fs::path dir = temp_dir("all");
+  const ikb::Sweep tracking = ikb::load_sweep(sweep_file(dir, "  solver: [dls, all]\n").string());
+  std::vector<std::string> names, expected{"dls"};
+  for (const auto& c : tracking.cases) names.push_back(c.solver);
+  for (const auto* e : ikb::solver_catalog())
+    if (e->name != "dls") expected.push_back(e->name);
+  EXPECT_EQ(names, expected);
+  const fs::path f = dir / "pose.yaml";
+  std::ofstream(f) << "scenario: " IKB_SOURCE_DIR "/scenarios/kuka_lwr/pose_reaching.yaml\ngrid:\n  solver: [all]\n"
+                      "  pose_reaching.samples: [5]\n";
+  const ikb::Sweep pose = ikb::load_sweep(f.string());
+  ASSERT_EQ(pose.cases.size(), ikb::position_solver_catalog().size() + ikb::solver_catalog().size());
+  EXPECT_EQ(pose.cases.front().solver, ikb::position_solver_catalog().front()->name);
+  EXPECT_EQ(pose.cases.back().solver, ikb::solver_catalog().back()->name);
+}
+
 TEST(Sweep, ShardSplitIsDeterministicAndBalanced) {
   const std::vector<double> costs{5, 1, 4, 2, 3, 3, 8, 1};
   const auto s = ikb::split_cases(costs, 3);

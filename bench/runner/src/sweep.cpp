@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "ikb/core/error.hpp"
+#include "ikb/runner/registry.hpp"
 #include "ikb/core/version.hpp"
 #include "ikb/runner/case_id.hpp"
 #include "ikb/runner/output.hpp"
@@ -160,7 +161,29 @@ Sweep load_sweep(const std::string& path) {
   } catch (const InputError& e) {
     throw InputError(path + ": scenario: " + e.what());
   }
-  if (std::find(sw.keys.begin(), sw.keys.end(), "solver") == sw.keys.end()) {
+  const auto solver_key = std::find(sw.keys.begin(), sw.keys.end(), "solver");
+  if (solver_key != sw.keys.end()) {
+    // `solver: [all]`: every solver of the catalog (plug-ins included); for pose reaching the
+    // position solvers first. Other names beside it stay, once each.
+    auto& names = values[static_cast<std::size_t>(solver_key - sw.keys.begin())];
+    if (std::find(names.begin(), names.end(), "all") != names.end()) {
+      bool pose = false;
+      try {
+        pose = load_scenario_over(sw.scenario_file, scenario_root, base).task == Task::pose_reaching;
+      } catch (const InputError& e) {
+        throw InputError(path + ": scenario: " + e.what());
+      }
+      std::vector<std::string> all;
+      if (pose)
+        for (const auto* e : position_solver_catalog()) all.push_back(e->name);
+      for (const auto* e : solver_catalog()) all.push_back(e->name);
+      std::vector<std::string> expanded;
+      for (const auto& n : names)
+        for (const auto& x : n == "all" ? all : std::vector<std::string>{n})
+          if (std::find(expanded.begin(), expanded.end(), x) == expanded.end()) expanded.push_back(x);
+      names = std::move(expanded);
+    }
+  } else {
     // the scenario's own solvers, as the last dimension
     Scenario s;
     try {
