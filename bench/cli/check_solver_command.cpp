@@ -38,12 +38,13 @@ bool is_plugin(const std::string& name) {
 int check_position_solver(const CheckSolverOptions& o, const PositionSolverEntry& entry) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto models = data_dir() / "models" / "kuka_lwr";
-  std::string scene = (models / "scene.xml").string(), site = "ee";
+  std::string scene = (models / "scene.xml").string(), site = "ee", shown = scene;
   contract::PositionSubject subject =
       contract::default_subject(entry, {7, (models / "kuka_lwr.urdf").string()});
   if (!o.scenario.empty()) {
     const Scenario sc = load_scenario(o.scenario);
     scene = sc.model;
+    shown = sc.ee_link.empty() ? sc.model : sc.urdf + " (ee_link " + sc.ee_link + ")";
     site = sc.site;
     subject.params = sc.params_for(entry.section_name());
     subject.context = SolverContext{sc.dof, sc.urdf, sc.ee_offset};
@@ -51,7 +52,7 @@ int check_position_solver(const CheckSolverOptions& o, const PositionSolverEntry
   const RobotModel& model = *shared_model(scene);
   std::printf("check-solver %s (%s position solver): %s\n  %s; robot %s\n", entry.name.c_str(),
               is_plugin(entry.name) ? "plug-in" : "built-in", entry.description.c_str(),
-              subject.params.describe().empty() ? "no parameters" : subject.params.describe().c_str(), scene.c_str());
+              subject.params.describe().empty() ? "no parameters" : subject.params.describe().c_str(), shown.c_str());
   return verdict(entry.name, contract::run_position_contract(subject, model, site), t0);
 }
 
@@ -66,11 +67,13 @@ int check_solver_command(const CheckSolverOptions& o) {
   const auto models = data_dir() / "models" / "kuka_lwr";
   std::string scene = (models / "scene.xml").string();
   contract::Subject subject = contract::default_subject(entry, {7, (models / "kuka_lwr.urdf").string()});
+  std::string shown = scene;
   if (!o.scenario.empty()) {
     const Scenario sc = load_scenario(o.scenario);
-    scene = sc.model;
+    scene = sc.model;  // an MJCF path, or a URDF robot's model-cache key
+    shown = sc.ee_link.empty() ? sc.model : sc.urdf + " (ee_link " + sc.ee_link + ")";
     subject.params = sc.params_for(entry);
-    subject.context = SolverContext{sc.dof, sc.urdf};
+    subject.context = SolverContext{sc.dof, sc.urdf, sc.ee_offset};
   }
   contract::RobotProblems robot(scene);
   const bool plugin = is_plugin(o.solver);
@@ -79,7 +82,7 @@ int check_solver_command(const CheckSolverOptions& o) {
               entry.kind == SolverKind::exact ? "exact" : entry.kind == SolverKind::damped ? "damped" : "descent",
               entry.takes_bounds ? "honours xi+-" : "ignores xi+-", entry.solves_qp ? ", solves the QP" : "",
               subject.params.describe().empty() ? "no parameters" : subject.params.describe().c_str(),
-              scene.c_str());
+              shown.c_str());
   return verdict(entry.name, contract::run_contract(subject, robot), t0);
 }
 

@@ -5,14 +5,12 @@
 #include "ikb/contract/contract.hpp"
 #include "ikb/core/bounds.hpp"
 #include "ikb/core/error.hpp"
+#include "ikb/sim/model_cache.hpp"
 
 namespace ikb::contract {
 
-RobotProblems::RobotProblems(const std::string& scene) : model_(scene), data_(model_), ee_(model_.site_id("ee")) {
-  if (model_.dof() != 7)
-    throw InputError(scene + ": the contract's problems use the paper's 7-joint arm (H of eq. 5), got " +
-                     std::to_string(model_.dof()) + " joints");
-}
+RobotProblems::RobotProblems(const std::string& scene)
+    : shared_(shared_model(scene)), model_(*shared_), data_(model_), ee_(model_.site_id("ee")) {}
 
 Problem RobotProblems::at(const JointVec& theta, const Eigen::Vector3d& v, bool pose, const Eigen::Vector3d& w) {
   const int n = dof(), m = pose ? 6 : 3;
@@ -26,7 +24,8 @@ Problem RobotProblems::at(const JointVec& theta, const Eigen::Vector3d& v, bool 
     p.J.bottomRows<3>() = Jr;
     p.rdot.tail<3>() = w;
   }
-  p.H = (JointVec(n) << 1, 1, 1, 1, 0.1, 0.1, 0.1).finished().asDiagonal();  // eq. 5, the paper's
+  if (n == 7) p.H = (JointVec(n) << 1, 1, 1, 1, 0.1, 0.1, 0.1).finished().asDiagonal();  // eq. 5, the paper's
+  else p.H.setIdentity();
   p.theta = theta;
   p.q_lower = model_.limits().lower;
   p.q_upper = model_.limits().upper;

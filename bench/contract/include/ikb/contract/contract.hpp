@@ -2,7 +2,8 @@
 // The solver contract: the checks every solver must pass, built-in or plug-in. The gtest suite
 // (tests/contract_test.cpp) runs them on every catalog solver and `ikbench check-solver NAME`
 // runs them on one and prints the table: one code for both. Problems are made from the paper's
-// 7-joint KUKA LWR's own kinematics (MuJoCo), seeded, so every figure is reproducible.
+// 7-joint KUKA LWR's own kinematics (MuJoCo; another robot's with check-solver --scenario), seeded,
+// so every figure is reproducible.
 #include <memory>
 #include <random>
 #include <string>
@@ -44,7 +45,8 @@ SubjectOf<Entry> default_subject(const Entry& entry, const SolverContext& contex
   return s;
 }
 
-// The problems a run would build on the arm of `scene` (a 7-joint MJCF: the paper's H).
+// The problems a run would build on the arm of `scene` (an MJCF path or a URDF robot's model-cache
+// key, Scenario::model): H of eq. 5 is the paper's for 7 joints, I otherwise.
 class RobotProblems {
  public:
   explicit RobotProblems(const std::string& scene);
@@ -66,7 +68,8 @@ class RobotProblems {
  private:
   // The upper limit of joint i, the scale of its draws (π for a joint without limits).
   double span(int i) const;
-  RobotModel model_;
+  std::shared_ptr<const RobotModel> shared_;  // from the model cache: an MJCF path or a URDF robot's key
+  const RobotModel& model_;
   RobotData data_;
   int ee_;
 };
