@@ -6,4 +6,4 @@ robot: tree_gripper.urdf
 ee_link: flange
 fixed_joints: {finger_left: 0.02}
 duration: 2
-initial_posture: [1.5708, -0.1342, 0.0, -1.6062, 0.0, -0.9773, 0.0]
+initial_posture: [1.5708, 0.0696, 0.0, -1.9231, 0.0, -0.9414, 0.0]   # rad: the flange about 1.5 cm from r_d(0)
