@@ -16,6 +16,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
                         const StepHook& hook, TraceMode trace, Kinematics kinematics) {
   const SolverEntry& entry = solver_entry(solver_name);
   auto solver = make_solver(sc, solver_name);
+  warn_far_start(sc, model);
   RobotData data(model);
   data.use_mujoco_kinematics(kinematics == Kinematics::mujoco);
   const bool accel = sc.level == Level::acceleration;

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <mutex>
+#include <set>
 
 #include "ikb/core/error.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/step_builder.hpp"
+#include "ikb/sim/robot_data.hpp"
 #include "run_common.hpp"
 
 namespace ikb {
@@ -95,6 +98,30 @@ std::string describe(const Divergence& d) {
              " limit " + num(d.limit) + " rad by more than " + num(d.margin) + " rad";
   }
   return "diverged" + at;
+}
+
+namespace {
+// A start farther than this from r_d(0) (m) is warned about: the approach then sweeps the arm
+// across its workspace, and the zero posture (the default) is seldom near a path.
+constexpr double kFarStart = 0.25;
+
+}  // namespace
+
+// Once per scenario file: the flange at initial_posture lies more than kFarStart from r_d(0).
+void warn_far_start(const Scenario& s, const RobotModel& model) {
+  RobotData data(model);
+  data.set_positions(s.initial_posture);
+  Eigen::Vector3d p, v, a;
+  s.trajectory->at(0.0, p, v, a);
+  const double d = (data.site_position(model.site_id(s.site)) - p).norm();
+  if (!(d > kFarStart)) return;
+  static std::mutex m;
+  static std::set<std::string> warned;
+  std::lock_guard lock(m);
+  if (!warned.insert(s.file).second) return;
+  std::fprintf(stderr, "ikbench: warning: %s: the flange at initial_posture%s is %.3g m from the path's start r_d(0) "
+               "(more than %g m): the %g s approach crosses it; give an initial_posture near the path\n",
+               s.file.c_str(), s.initial_posture.isZero() ? " (0, the default)" : "", d, kFarStart, s.approach_duration);
 }
 
 }  // namespace ikb

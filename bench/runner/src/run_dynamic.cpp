@@ -35,6 +35,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
     throw InputError(sc.file + ": model: mode: dynamic needs one joint-position servo per joint in '" +
                      model.path() + "' (<general> actuator i on joint i, gaintype fixed, biastype "
                      "affine, biasprm = 0 -kp -kv; see models/kuka_lwr/scene.xml)");
+  warn_far_start(sc, model);
 
   StepBuilder builder(sc, model, kin, sc.initial_posture);
   const int site = builder.site();

@@ -10,7 +10,6 @@
 #include "ikb/core/error.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/sim/model_cache.hpp"
-#include "ikb/sim/robot_data.hpp"
 #include "ikb/sim/urdf_robot.hpp"
 #include "param_yaml.hpp"
 #include "ikb/runner/run_checks.hpp"
@@ -57,27 +56,6 @@ void read_fixed_joints(YamlFields& f, const std::string& file, std::map<std::str
     out[name] = v;
   }
   j.finish();
-}
-
-// A start farther than this from r_d(0) (m) is warned about: the approach then sweeps the arm
-// across its workspace, and the zero posture (the default) is seldom near a path.
-constexpr double kFarStart = 0.25;
-
-// Once per scenario file: the flange at initial_posture lies more than kFarStart from r_d(0).
-void warn_far_start(const Scenario& s, const RobotModel& model) {
-  RobotData data(model);
-  data.set_positions(s.initial_posture);
-  Eigen::Vector3d p, v, a;
-  s.trajectory->at(0.0, p, v, a);
-  const double d = (data.site_position(model.site_id(s.site)) - p).norm();
-  if (!(d > kFarStart)) return;
-  static std::mutex m;
-  static std::set<std::string> warned;
-  std::lock_guard lock(m);
-  if (!warned.insert(s.file).second) return;
-  std::fprintf(stderr, "ikbench: warning: %s: the flange at initial_posture%s is %.3g m from the path's start r_d(0) "
-               "(more than %g m): the %g s approach crosses it; give an initial_posture near the path\n",
-               s.file.c_str(), s.initial_posture.isZero() ? " (0, the default)" : "", d, kFarStart, s.approach_duration);
 }
 
 // Once per URDF: its moving links without <inertial>, on stderr.
@@ -517,7 +495,6 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     if (const std::string missing = not_a_file(s.urdf); !missing.empty()) f.fail(f.child("urdf"), "urdf", missing);
   }
   s.validate();
-  if (s.task != Task::pose_reaching) warn_far_start(s, *robot);
   return s;
 }
 

@@ -41,4 +41,9 @@ bool joint_excursion(const JointVec& theta, const JointLimits& limits, double t,
 // its upper limit 2.094 rad by more than 0.05 rad".
 std::string describe(const Divergence& d);
 
+// Warns on stderr, once per scenario file, when the flange at initial_posture lies more than
+// 0.25 m from r_d(0) (the zero posture, the default, seldom lies near a path). Called by the
+// loops once the solver is made, so that no warning precedes a set-up error.
+void warn_far_start(const Scenario& s, const RobotModel& model);
+
 }  // namespace ikb
