@@ -17,7 +17,7 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake --preset asan "${launcher[@]}" >/dev/null
 cmake --build --preset asan -j "$(nproc)" --target ikbench ikb_tests ikb_fuzz_replay ikb_fuzz_parsers \
-  ikb_plugin_broken ikb_plugin_wrong_version ikb_plugin_no_entry
+  ikb_plugin_broken ikb_plugin_wrong_version ikb_plugin_no_entry ikb_plugin_position
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp"
 slow='^(simulation|report|perf|accuracy)\.|^QpPdnn\.FixedPoint'
