@@ -8,6 +8,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -158,6 +159,14 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
   if (!model || !model->getRoot())
     throw InputError(file + ": not a valid URDF: urdfdom says '" + (why.empty() ? "no root link" : why) +
                      "' (every revolute joint needs <limit lower= upper= effort= velocity=>)");
+  // urdfdom links hold their children by shared_ptr: links that form a cycle would keep each
+  // other alive. Cut every parent-to-child edge when this function leaves, however it leaves.
+  struct CutChildren {
+    urdf::ModelInterface& m;
+    ~CutChildren() {
+      for (auto& [name, link] : m.links_) link->child_links.clear();
+    }
+  } cut{*model};
   const urdf::LinkConstSharedPtr ee = model->getLink(spec.ee_link);
   if (!ee) throw InputError(file + ": ee_link: link '" + spec.ee_link + "' not in the URDF; links: " + link_list(*model));
   const std::string base = spec.base_link.empty() ? model->getRoot()->name : spec.base_link;
@@ -170,18 +179,24 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
 
   UrdfArm arm;
   arm.root_link = base;
-  // The chain base -> ee_link, walked up from ee_link; a walk longer than the links is a cycle.
+  // The chain base -> ee_link, walked up from ee_link; a link met twice closes a cycle.
   std::vector<urdf::JointConstSharedPtr> chain;
-  std::string walked;
+  std::vector<std::string> visited;
   for (urdf::LinkConstSharedPtr l = ee; l->name != base; l = model->getLink(l->parent_joint->parent_link_name)) {
     if (!l->parent_joint)
       throw InputError(file + ": base_link: '" + base + "' is not above ee_link '" + spec.ee_link +
                        "' (the path from ee_link up to the root '" + model->getRoot()->name + "' does not pass it)");
-    walked += (walked.empty() ? "" : ", ") + l->parent_joint->name;
-    if (chain.size() > model->links_.size())
-      throw InputError(file + ": the joints form a cycle (walking up from '" + spec.ee_link + "': " + walked + ")");
-    chain.insert(chain.begin(), l->parent_joint);
+    if (const auto again = std::find(visited.begin(), visited.end(), l->name); again != visited.end()) {
+      const auto first = chain.begin() + (again - visited.begin());  // the joints from the link met twice round to it
+      std::string cycle;
+      for (auto j = first; j != chain.end(); ++j) cycle += (*j)->name + " <- ";
+      throw InputError(file + ": the joints form a cycle: " + cycle + (*first)->name + " (walking up from '" +
+                       spec.ee_link + "')");
+    }
+    visited.push_back(l->name);
+    chain.push_back(l->parent_joint);
   }
+  std::reverse(chain.begin(), chain.end());  // base first
   std::map<std::string, bool> on_chain;
   for (const auto& j : chain) on_chain[j->name] = true;
   for (const auto& j : chain) {
