@@ -89,6 +89,9 @@ int render_command(const RenderCliOptions& o) {
   if (o.render.video && ikb::render::find_ffmpeg().empty())
     throw ikb::InputError("render: ffmpeg not found on PATH (apt-get install ffmpeg), or pass --no-video");
   ikb::Scenario sc = ikb::load_scenario(o.scenario);
+  if (sc.task == ikb::Task::pose_reaching)
+    throw ikb::InputError(o.scenario + ": task: pose_reaching follows no path, so there is nothing to render; "
+                          "its answers are in DIR/<solver>/queries.csv of `ikbench run`");
   sc.solvers = {o.solver};
   sc.duration = std::min(sc.duration, sc.trajectory->period());  // the first period
   sc.validate();
