@@ -132,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_trajectory_type", replace(V, "  k: 0.4", "  type: spiral"), {"trajectory.type", "figure_eight, circle, line"}},
         // a key of another trajectory type: rejected with this type's keys
         BadCase{"key_of_another_type", replace(V, "  k: 0.4", "  type: circle\n  k: 0.4"),
-                {"trajectory.k", "unknown key", "centre", "radius", "rate"}},
+                {"trajectory.k", "unknown key", "center", "radius", "rate"}},
         BadCase{"circle_zero_radius", replace(V, "  k: 0.4", "  type: circle\n  radius: 0"), {"trajectory.radius", "> 0"}},
         BadCase{"waypoints_times_decrease",
                 replace(V, "  k: 0.4", "  type: waypoints\n  points: [[0, 0.5, 0.6], [0.1, 0.5, 0.6]]\n  times: [0, -1]"),

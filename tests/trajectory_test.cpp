@@ -53,6 +53,34 @@ TEST_P(EveryTrajectory, DeclaresEachKeyWithADescription) {
   for (const ParamSpec& s : e.params) EXPECT_FALSE(s.description.empty()) << e.type << "." << s.key;
 }
 
+// center / scale / rotation move every type's path as a rigid body about the midpoint of its
+// bounding box: r = c + s·R·(r₀ − b₀), ṙ = s·R·ṙ₀, r̈ = s·R·r̈₀; the placed path's box midpoint
+// is c; the period is unchanged.
+TEST_P(EveryTrajectory, PlacementMovesThePathAsARigidBody) {
+  const std::string type = GetParam()->type;
+  const auto own = make(type);
+  const Vector3d c(0.3, -0.2, 0.9), w(0.1, -0.4, 0.7);
+  const auto placed = make(type, [&](ParamSet& p) {
+    p.set_values("center", {c.x(), c.y(), c.z()});
+    p.set_values("scale", {1.7});
+    p.set_values("rotation", {w.x(), w.y(), w.z()});
+  });
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  Vector3d lo = Vector3d::Constant(INFINITY), hi = -lo;
+  for (int i = 0; i <= 4096; ++i) lo = lo.cwiseMin(own->position(own->period() * i / 4096)),
+                                   hi = hi.cwiseMax(own->position(own->period() * i / 4096));
+  const Vector3d box = 0.5 * (lo + hi);
+  EXPECT_EQ(placed->period(), own->period());
+  for (double t : {0.0, 0.37, 1.9, 4.2, 7.7}) {
+    SCOPED_TRACE(t);
+    EXPECT_LT((placed->position(t) - (c + 1.7 * R * (own->position(t) - box))).norm(), 1e-12);
+    EXPECT_LT((placed->velocity(t) - 1.7 * R * own->velocity(t)).norm(), 1e-12);
+    EXPECT_LT((placed->acceleration(t) - 1.7 * R * own->acceleration(t)).norm(), 1e-12);
+  }
+  // without the keys nothing moves, bit for bit
+  for (double t : {0.0, 1.3}) EXPECT_EQ(make(type)->position(t), own->position(t));
+}
+
 // ṙ_d = the central difference of r_d, r̈_d that of ṙ_d, with h = 1e-5 s (truncation error
 // ~h²|r⁽³⁾|/6 ≈ 1e-11, rounding ~1e-16/h ≈ 1e-11): |error| ≤ 1e-6 (1 + |derivative|), over two
 // periods (times off the waypoints' last knot, where r̈_d jumps to the hold's 0).
@@ -132,7 +160,7 @@ TEST(FigureEightTrajectory, Eq29AtKnownTimes) {
 TEST(CircleTrajectory, StaysOnTheCircleInThePlaneNormalToTheNormal) {
   const Vector3d c(0.1, 0.4, 0.5), n = Vector3d(1, -2, 0.5).normalized();
   const auto traj = make("circle", [&](ParamSet& p) {
-    p.set_values("centre", {c.x(), c.y(), c.z()});
+    p.set_values("center", {c.x(), c.y(), c.z()});
     p.set_values("normal", {2, -4, 1});  // not unit: normalised
     p.set_values("radius", {0.15});
     p.set_values("rate", {-0.7});
@@ -151,13 +179,13 @@ TEST(CircleTrajectory, StaysOnTheCircleInThePlaneNormalToTheNormal) {
 }
 
 TEST(CircleTrajectory, InPlaneBasisAsDocumented) {
-  // n = z: u = x, v = y; n = x: u = y, v = z; phase 0 starts at centre + radius u, heading to v.
+  // n = z: u = x, v = y; n = x: u = y, v = z; phase 0 starts at center + radius u, heading to v.
   for (const auto& [normal, u, v] : {std::tuple{Vector3d(0, 0, 1), Vector3d(1, 0, 0), Vector3d(0, 1, 0)},
                                      std::tuple{Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1)},
                                      std::tuple{Vector3d(0, 3, 0), Vector3d(1, 0, 0), Vector3d(0, 0, -1)}}) {
     const Vector3d n = normal;  // clang 14 cannot capture a structured binding
     const auto traj = make("circle", [&](ParamSet& p) {
-      p.set_values("centre", {0, 0, 0});
+      p.set_values("center", {0, 0, 0});
       p.set_values("radius", {2});
       p.set_values("rate", {0.5});
       p.set_values("normal", {n.x(), n.y(), n.z()});
@@ -273,7 +301,7 @@ TEST(TrajectoryParams, BadValuesNameTheKey) {
   expect_param_error("circle", [](ParamSet& p) { p.set_values("radius", {0}); }, "radius", "> 0 (m), got 0");
   expect_param_error("circle", [](ParamSet& p) { p.set_values("normal", {0, 0, 0}); }, "normal", "non-zero");
   expect_param_error("circle", [](ParamSet& p) { p.set_values("rate", {0}); }, "rate", "non-zero");
-  expect_param_error("circle", [](ParamSet& p) { p.set_values("centre", {0, 1}); }, "centre",
+  expect_param_error("circle", [](ParamSet& p) { p.set_values("center", {0, 1}); }, "center",
                      "a list of 3 finite numbers (m), got 2 numbers");
   expect_param_error("line", [](ParamSet& p) { p.set_values("period", {0}); }, "period", "> 0 (s)");
   expect_param_error("lissajous", [](ParamSet& p) { p.set_values("amplitude", {0.1, -0.1, 0}); }, "amplitude",

@@ -115,7 +115,9 @@ int list_command(bool params, bool trajectories, bool position) {
   auto print_params = [](const std::vector<ikb::ParamSpec>& specs) {
     for (const auto& p : specs)
       std::printf("    %-12s %s; %s%s\n", p.key.c_str(), p.description.c_str(), p.allowed().c_str(),
-                  p.required ? ", required" : (", default " + p.default_text()).c_str());
+                  p.required                  ? ", required"
+                  : p.default_text().empty() ? ", optional"
+                                             : (", default " + p.default_text()).c_str());
   };
   if (trajectories) {
     for (const auto* t : ikb::trajectory_catalog()) {

@@ -13,7 +13,7 @@ duration: 4
 approach: {duration: 1}
 trajectory:
   type: circle
-  centre: [0.44, 0.15, 0.62]   # m
+  center: [0.44, 0.15, 0.62]   # m
   radius: 0.06                  # m
   normal: [0, 0, 1]
   rate: 1.5                     # rad/s

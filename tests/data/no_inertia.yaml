@@ -7,5 +7,5 @@ dt: 0.001
 H: identity
 initial_posture: [0, 0.6, 0.8]
 approach: {duration: 1}
-trajectory: {type: circle, centre: [0.6, 0, 0.65], radius: 0.04, normal: [1, 0, 0]}
+trajectory: {type: circle, center: [0.6, 0, 0.65], radius: 0.04, normal: [1, 0, 0]}
 solvers: [dls]

@@ -6,6 +6,7 @@
 
 #include "ikb/trajectories/orientation.hpp"
 #include "ikb/trajectories/trajectory.hpp"
+#include "placement.hpp"
 
 #define IKB_TRAJECTORY_TYPES(X) \
   X(figure_eight)               \
@@ -20,10 +21,31 @@ namespace ikb {
 IKB_TRAJECTORY_TYPES(IKB_DECLARE_ENTRY)
 #undef IKB_DECLARE_ENTRY
 
+namespace {
+
+bool declares(const TrajectoryEntry& e, const std::string& key) {
+  return std::any_of(e.params.begin(), e.params.end(), [&](const ParamSpec& s) { return s.key == key; });
+}
+
+// A type's entry as the catalog lists it: its keys, then the placement keys it does not declare.
+TrajectoryEntry with_placement(const TrajectoryEntry& own) {
+  TrajectoryEntry e = own;
+  for (const ParamSpec& s : placement_params())
+    if (!declares(own, s.key)) e.params.push_back(s);
+  return e;
+}
+
+}  // namespace
+
 std::span<const TrajectoryEntry* const> trajectory_catalog() {
-#define IKB_ENTRY_POINTER(name) &name##_entry(),
-  static const std::array kCatalog{IKB_TRAJECTORY_TYPES(IKB_ENTRY_POINTER)};
-#undef IKB_ENTRY_POINTER
+#define IKB_ENTRY_COPY(name) with_placement(name##_entry()),
+  static const std::array kEntries{IKB_TRAJECTORY_TYPES(IKB_ENTRY_COPY)};
+#undef IKB_ENTRY_COPY
+  static const auto kCatalog = [] {
+    std::array<const TrajectoryEntry*, kEntries.size()> out{};
+    for (std::size_t i = 0; i < kEntries.size(); ++i) out[i] = &kEntries[i];
+    return out;
+  }();
   return kCatalog;
 }
 
@@ -42,7 +64,11 @@ std::string trajectory_types() {
 
 std::unique_ptr<Trajectory> make_trajectory(const TrajectoryEntry& entry, const ParamSet& params) {
   check_params(entry.params, params);
-  return entry.make(params);
+  // a type that declares `center` itself (circle, lissajous) has it at the midpoint of its path
+  const auto own = std::find_if(entry.params.begin(), entry.params.end(),
+                                [](const ParamSpec& s) { return s.key == "center"; });
+  const bool own_center = own != entry.params.end() && !own->def.empty();
+  return place_trajectory(entry.make(params), params, own_center);
 }
 
 namespace {
@@ -63,12 +89,15 @@ std::string trajectory_docs() {
       "     tests/trajectory_test.cpp fails when this file differs from it. -->\n\n"
       "The desired path r_d(t) of the flange is the scenario's `trajectory:` section. `type` is one "
       "of " + trajectory_types() + "; the other keys are the type's, below. A key left out takes its "
-      "default; a key with no default is required. Time t starts at 0 after the approach phase.\n";
+      "default; a required key has none. Every type also takes `center`, `scale` and `rotation`, which "
+      "move, size and turn its path as a rigid body about the midpoint of its bounding box over one "
+      "period: r = c + s·R·(r₀ − b₀) (`ikbench place` writes them for a robot). Time t starts at 0 "
+      "after the approach phase.\n";
   const auto key_table = [&](const std::vector<ParamSpec>& params) {
     out += "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
     for (const ParamSpec& s : params) {
       const std::string def = s.default_text();
-      out += "| `" + s.key + "` | " + s.unit + " | " + (def.empty() ? "required" : def) + " | " +
+      out += "| `" + s.key + "` | " + s.unit + " | " + (s.required ? "required" : def.empty() ? "none" : def) + " | " +
              table_cell(s.allowed()) + " | " + table_cell(s.description) + " |\n";
     }
   };

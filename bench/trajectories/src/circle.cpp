@@ -16,7 +16,7 @@ namespace {
 class Circle final : public Trajectory {
  public:
   explicit Circle(const ParamSet& p)
-      : centre_(vec3_param(p, "centre")), radius_(p.number("radius")), rate_(p.number("rate")),
+      : center_(vec3_param(p, "center")), radius_(p.number("radius")), rate_(p.number("rate")),
         phase_(p.number("phase")) {
     const Eigen::Vector3d n = vec3_param(p, "normal");
     const double largest = n.cwiseAbs().maxCoeff();
@@ -35,14 +35,14 @@ class Circle final : public Trajectory {
     const double th = rate_ * t + phase_;
     const Eigen::Vector3d radial = std::cos(th) * u_ + std::sin(th) * v_;
     const Eigen::Vector3d tangent = -std::sin(th) * u_ + std::cos(th) * v_;
-    position = centre_ + radius_ * radial;
+    position = center_ + radius_ * radial;
     velocity = radius_ * rate_ * tangent;
     acceleration = -radius_ * rate_ * rate_ * radial;
   }
   double period() const override { return 2 * std::numbers::pi / std::abs(rate_); }
 
  private:
-  Eigen::Vector3d centre_, u_, v_;
+  Eigen::Vector3d center_, u_, v_;
   double radius_, rate_, phase_;
 };
 
@@ -51,11 +51,11 @@ class Circle final : public Trajectory {
 const TrajectoryEntry& circle_entry() {
   static const TrajectoryEntry entry{
       "circle",
-      "A circle of the given radius about `centre` in the plane normal to `normal`, at a constant "
+      "A circle of the given radius about `center` in the plane normal to `normal`, at a constant "
       "angular rate; period 2π/|rate|. In-plane axes: u = the world axis least aligned with the "
       "normal n (first on a tie), projected onto the plane; v = n × u; θ = rate·t + phase is "
       "measured from u towards v (n = z: u = x, v = y).",
-      {vector_param("centre", {0.0, 0.5, 0.6}, 3, "m", "centre of the circle"),
+      {vector_param("center", {0.0, 0.5, 0.6}, 3, "m", "center of the circle"),
        number_param("radius", 0.1, "m", "radius", 0.0, true),
        vector_param("normal", {0.0, 0.0, 1.0}, 3, "", "normal of the plane (non-zero; normalised)"),
        number_param("rate", 0.5, "rad/s", "angular rate dθ/dt, non-zero; negative turns clockwise about the normal"),

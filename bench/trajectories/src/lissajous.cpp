@@ -20,7 +20,7 @@ constexpr double kRatioTol = 1e-9;  // relative tolerance of "m ω_i / ω_min is
 class Lissajous final : public Trajectory {
  public:
   explicit Lissajous(const ParamSet& p)
-      : centre_(vec3_param(p, "centre")), amplitude_(vec3_param(p, "amplitude")),
+      : center_(vec3_param(p, "center")), amplitude_(vec3_param(p, "amplitude")),
         omega_(vec3_param(p, "frequency")), phase_(vec3_param(p, "phase")) {
     if (!(omega_.maxCoeff() > 0.0)) throw ParamError("frequency", "must have at least one entry > 0, got [0, 0, 0]");
     constexpr double inf = std::numeric_limits<double>::infinity();
@@ -51,7 +51,7 @@ class Lissajous final : public Trajectory {
     for (int i = 0; i < 3; ++i) {
       const double th = omega_[i] * t + phase_[i];
       const double s = std::sin(th), c = std::cos(th);
-      position[i] = centre_[i] + amplitude_[i] * s;
+      position[i] = center_[i] + amplitude_[i] * s;
       velocity[i] = amplitude_[i] * omega_[i] * c;
       acceleration[i] = -amplitude_[i] * omega_[i] * omega_[i] * s;
     }
@@ -60,7 +60,7 @@ class Lissajous final : public Trajectory {
   bool periodic() const override { return periodic_; }
 
  private:
-  Eigen::Vector3d centre_, amplitude_, omega_, phase_;
+  Eigen::Vector3d center_, amplitude_, omega_, phase_;
   double period_ = 0.0;
   bool periodic_ = true;
 };
@@ -70,11 +70,11 @@ class Lissajous final : public Trajectory {
 const TrajectoryEntry& lissajous_entry() {
   static const TrajectoryEntry entry{
       "lissajous",
-      "A 3-D Lissajous figure, x_i = centre_i + amplitude_i sin(frequency_i t + phase_i). Period: "
+      "A 3-D Lissajous figure, x_i = center_i + amplitude_i sin(frequency_i t + phase_i). Period: "
       "the common period 2π m/ω_min of the moving axes (amplitude and frequency > 0) when every "
       "m ω_i/ω_min is an integer for some m ≤ 1000 (to 1e-9 relative); else not periodic, and "
       "2π/ω_min of the slowest moving axis.",
-      {vector_param("centre", {0.0, 0.5, 0.6}, 3, "m", "centre of the figure"),
+      {vector_param("center", {0.0, 0.5, 0.6}, 3, "m", "center of the figure"),
        vector_param("amplitude", {0.2, 0.0, 0.1}, 3, "m", "amplitude per axis", 0.0),
        vector_param("frequency", {0.4, 0.0, 0.8}, 3, "rad/s", "angular frequency per axis (at least one > 0)", 0.0),
        vector_param("phase", {0.0, 0.0, 0.0}, 3, "rad", "phase per axis at t = 0")},
