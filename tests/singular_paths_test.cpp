@@ -47,7 +47,7 @@ TEST(ArmReach, IsTheLargestShoulderToFlangeDistance) {
       for (int i = 0; i < model->dof(); ++i)
         q(i) = std::uniform_real_distribution<double>(model->limits().lower(i), model->limits().upper(i))(rng);
       data.set_positions(q);
-      farthest = std::max(farthest, (data.site_position(ee) - reach.shoulder).norm());
+      farthest = std::max(farthest, (data.site_position(ee) - reach.shoulder_at(q(0))).norm());
     }
     EXPECT_LE(farthest, reach.radius + 1e-7);
     EXPECT_GT(farthest, 0.8 * reach.radius);  // the sampling covers the workspace
@@ -63,8 +63,8 @@ TEST(ReachScenario, RunsFromInsideToFiveCentimetresBeyondTheReach) {
     const ArmReach& reach = shared_model(sc.model)->reach();
     const Eigen::Vector3d from = vec3(sc.trajectory_params, "from") - reach.shoulder;
     const Eigen::Vector3d to = vec3(sc.trajectory_params, "to") - reach.shoulder;
-    EXPECT_LT(from.norm(), reach.radius - 0.1);
-    EXPECT_NEAR(to.norm() - reach.radius, 0.05, 1e-3);
+    EXPECT_LT(reach.beyond(vec3(sc.trajectory_params, "from")), -0.1);
+    EXPECT_NEAR(reach.beyond(vec3(sc.trajectory_params, "to")), 0.05, 1e-3);
     EXPECT_LT(from.normalized().cross(to.normalized()).norm(), 1e-3);  // radial
     EXPECT_EQ(sc.solvers.size(), solver_catalog().size());
   }
@@ -78,7 +78,7 @@ TEST(ElbowScenario, StaysJustInsideTheReachAndEverySolverRuns) {
     const Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/" + robot + "/elbow.yaml");
     const auto model = shared_model(sc.model);
     const ArmReach& reach = model->reach();
-    const double inside = reach.radius - (vec3(sc.trajectory_params, "to") - reach.shoulder).norm();
+    const double inside = -reach.beyond(vec3(sc.trajectory_params, "to"));
     EXPECT_GT(inside, 0);
     EXPECT_LT(inside, 2e-4);
     if (robot != "kuka_lwr" && robot != "ur5e") continue;
@@ -114,7 +114,7 @@ TEST_P(EverySolverOnReach, NoNanBoundsHeldErrorAtLeastTheOvershoot) {
     long long outside = 0;
     for (const auto& row : r.trace) {
       ASSERT_TRUE(row.q.allFinite() && row.dq.allFinite()) << row.t;
-      const double beyond = (row.xd - reach.shoulder).norm() - reach.radius;
+      const double beyond = reach.beyond(row.xd);
       if (row.t < 0 || beyond <= 0) continue;
       EXPECT_GE(row.err, beyond - 1e-6) << row.t;  // R is found to ~1e-7 m
       beyond_sum += beyond;

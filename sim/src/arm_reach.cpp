@@ -19,6 +19,14 @@ ArmReach compute_arm_reach(const mjModel* m, int site) {
   mj_kinematics(m, d.get());
   const int joint2 = 1;
   out.shoulder = Eigen::Vector3d(d->xanchor[3 * joint2], d->xanchor[3 * joint2 + 1], d->xanchor[3 * joint2 + 2]);
+  out.revolute_base = m->jnt_type[0] == mjJNT_HINGE;
+  if (out.revolute_base) {
+    out.axis_point = Eigen::Vector3d(d->xanchor[0], d->xanchor[1], d->xanchor[2]);
+    out.axis = Eigen::Vector3d(d->xaxis[0], d->xaxis[1], d->xaxis[2]).normalized();
+    if (m->jnt_limited[0]) out.lower = m->jnt_range[0], out.upper = m->jnt_range[1];
+  }
+  // joint 1 is held at 0 when it is a hinge (it only swings the shoulder along its arc)
+  const int first = out.revolute_base ? 1 : 0;
 
   Eigen::MatrixXd jac(3, n);
   std::vector<double> jp(static_cast<std::size_t>(3 * n));
@@ -31,7 +39,7 @@ ArmReach compute_arm_reach(const mjModel* m, int site) {
             out.shoulder).norm();
   };
   for (int start = 0; start < 32; ++start) {
-    for (int j = 0; j < n; ++j) {
+    for (int j = first; j < n; ++j) {
       // an unlimited hinge (continuous joint) is drawn over one turn
       const double lo = m->jnt_limited[j] ? m->jnt_range[2 * j] : -M_PI, hi = m->jnt_limited[j] ? m->jnt_range[2 * j + 1] : M_PI;
       d->qpos[j] = start == 0 ? std::clamp(0.0, lo, hi) : std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -43,7 +51,7 @@ ArmReach compute_arm_reach(const mjModel* m, int site) {
       mj_comPos(m, d.get());
       mj_jacSite(m, d.get(), jp.data(), nullptr, site);
       for (int a = 0; a < 3; ++a)
-        for (int j = 0; j < n; ++j) jac(a, j) = jp[static_cast<std::size_t>(a * n + j)];
+        for (int j = 0; j < n; ++j) jac(a, j) = j < first ? 0.0 : jp[static_cast<std::size_t>(a * n + j)];
       const Eigen::Vector3d r =
           Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]) - out.shoulder;
       if (r.norm() < 1e-9) break;

@@ -79,8 +79,9 @@ class TimeInStatus final : public MetricAccumulator {
   long long n_ = 0;
 };
 
-// ‖r_d − shoulder‖ − R: how far the target lies beyond the arm's reach (> 0: unreachable).
-double beyond_reach(const StepSample& s, const MetricContext& c) { return (*s.xd - c.shoulder).norm() - c.reach; }
+// The distance of r_d from the shoulder's arc − R: how far the target lies beyond the arm's
+// reach (> 0: unreachable).
+double beyond_reach(const StepSample& s, const MetricContext& c) { return c.reach.beyond(*s.xd); }
 
 // Over the rows of [0, T] whose target is reachable (`inside`) or not: the mean or the max of
 // ‖r − r_d‖, the max of beyond_reach, or the time (rows × Δt). NaN (mean, max) without such rows.
@@ -89,7 +90,7 @@ class OverReach final : public MetricAccumulator {
   enum What { mean_error, max_error, max_beyond, time };
   OverReach(bool inside, What w, const MetricContext& c) : inside_(inside), w_(w), c_(c) {}
   void add(const StepSample& s) override {
-    if (!main_phase(s) || !std::isfinite(c_.reach)) return;
+    if (!main_phase(s) || !c_.reach.valid()) return;
     const double beyond = beyond_reach(s, c_);
     if ((beyond <= 0) != inside_) return;
     ++n_;
@@ -409,8 +410,9 @@ std::vector<MetricEntry> make_table() {
       {"max_error_unreachable_m", "m", "peak ‖r − r_d‖ over the rows of [0, T] whose r_d is beyond the reach",
        K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::max_error)},
       {"max_beyond_reach_m", "m",
-       "max over [0, T] of ‖r_d − shoulder‖ − R (shoulder: joint 2's anchor at θ = 0; R: the largest "
-       "shoulder-to-flange distance within the joint ranges) where > 0; null if r_d never leaves the reach",
+       "max over [0, T] of d(r_d) − R where > 0 (d: the distance from r_d to the shoulder, joint 2's anchor, "
+       "on its arc about joint 1's axis; R: the largest shoulder-to-flange distance within the ranges of "
+       "joints 2..n); null if r_d never leaves the reach",
        K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::max_beyond)},
       {"time_unreachable_s", "s", "time in [0, T] with r_d beyond the reach (rows × Δt)", K::real, false, G::none,
        "", 1, "", with_context<OverReach>(false, OverReach::time)},

@@ -23,7 +23,7 @@ class RunRecorder {
   RunRecorder(const Scenario& sc, const RobotModel& model, const std::string& solver, long long steps,
               TraceMode trace = TraceMode::keep)
       : sc_(sc), solver_(solver), keep_(trace == TraceMode::keep),
-        metrics_(MetricContext{model.limits(), sc.dt, steps, model.reach().shoulder, model.reach().radius}) {
+        metrics_(MetricContext{model.limits(), sc.dt, steps, model.reach()}) {
     trace_.resize(keep_ ? static_cast<std::size_t>(steps) : 1);
   }
 

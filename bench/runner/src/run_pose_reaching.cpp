@@ -46,8 +46,7 @@ RunResult run_pose_reaching(const Scenario& sc, const RobotModel& model, const s
 
   RunResult result;
   if (trace == TraceMode::keep) result.queries.reserve(targets.size());
-  MetricSet metrics(MetricContext{.limits = limits, .dt = sc.dt, .steps = 0, .shoulder = model.reach().shoulder,
-                                  .reach = model.reach().radius, .queries = pr.samples});
+  MetricSet metrics(MetricContext{.limits = limits, .dt = sc.dt, .steps = 0, .reach = model.reach(), .queries = pr.samples});
   std::array<long long, kStatusCount> counts{};
   PoseQuery query;
   query.chain = &chain;

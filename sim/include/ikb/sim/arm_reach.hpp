@@ -1,22 +1,15 @@
 #pragma once
-// The arm's reach, from its kinematics: the rule the singular-path metrics use for "reachable"
-// (docs/design.md "Reach"). The shoulder is the anchor of joint 2 at θ = 0 (on joint 1's axis
-// for every arm in models/, so joint 1 does not change the distance to it); the stretched reach R
-// is the largest distance from the shoulder to the site over the joint ranges, found by damped
-// least squares towards a point beyond the site from 32 seeded starts. A target is reachable if
-// it lies within R of the shoulder.
-#include <Eigen/Core>
+// The arm's reach (core/arm_reach.hpp) computed from a MuJoCo model: the shoulder is joint 2's
+// anchor at θ = 0, the arc is joint 1's (if joint 1 is a hinge), and R, the largest distance from
+// the shoulder to the site over the ranges of joints 2..n (joint 1 held at 0), is found by damped
+// least squares towards a point beyond the site from 32 seeded starts.
+#include "ikb/core/arm_reach.hpp"
 
 struct mjModel_;
 
 namespace ikb {
 
-struct ArmReach {
-  Eigen::Vector3d shoulder = Eigen::Vector3d::Constant(NAN);
-  double radius = NAN;  // R, m
-};
-
-// Deterministic (fixed seeds). NaN fields for a model with fewer than 2 joints or no such site.
+// Deterministic (fixed seeds). radius NaN for a model with fewer than 2 joints or no such site.
 ArmReach compute_arm_reach(const mjModel_* m, int site);
 
 }  // namespace ikb

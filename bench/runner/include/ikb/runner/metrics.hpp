@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "ikb/core/arm_reach.hpp"
 #include "ikb/core/bounds.hpp"
 #include "ikb/core/types.hpp"
 
@@ -81,10 +82,9 @@ struct MetricContext {
   const JointLimits& limits;
   double dt;
   long long steps;          // control steps the run will take at most (for reserving)
-  // The arm's shoulder and stretched reach R (sim/arm_reach.hpp): r_d is reachable if
-  // ‖r_d − shoulder‖ ≤ R. NaN (nothing counts as unreachable) for a model without them.
-  Eigen::Vector3d shoulder = Eigen::Vector3d::Constant(NAN);
-  double reach = NAN;
+  // The arm's reach (core/arm_reach.hpp): r_d is reachable if reach.beyond(r_d) ≤ 0. Invalid
+  // (nothing counts as unreachable) for a model without one.
+  ArmReach reach;
   long long queries = 0;    // queries of a pose-reaching run (0 otherwise; for reserving)
 };
 
