@@ -5,10 +5,11 @@ set -euo pipefail
 
 # libqhull-dev: Debian's mujocoConfig.cmake lists /usr/include/libqhull_r as an include dir.
 # libconsole-bridge-dev: sim/src/urdf_robot.cpp catches urdfdom's error messages (console_bridge).
+# nlohmann-json3-dev: bench.json (bench/suite).
 packages=(
   build-essential cmake pkg-config
   libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libconsole-bridge-dev libcli11-dev libyaml-cpp-dev
-  libgtest-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
+  libgtest-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev nlohmann-json3-dev
 )
 # Optional groups, requested by later stages (plots, renders, regression tools).
 [[ "${IKB_WITH_REPORT:-1}" == 1 ]] && packages+=(libosmesa6-dev zlib1g-dev python3-matplotlib python3-yaml ffmpeg chromium)

@@ -25,7 +25,8 @@ add_executable(ikb_tests
   kdl_peers_test.cpp
   urdf_robot_test.cpp
   pose_reaching_test.cpp
-  singular_paths_test.cpp)
+  singular_paths_test.cpp
+  arm_reach_test.cpp)
 target_include_directories(ikb_tests SYSTEM PRIVATE
   ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ikb_tests PRIVATE ikb::contract ikb::micro_recorder ikb::runner ikb::trajectories ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco
@@ -104,3 +105,7 @@ add_subdirectory(plugins)
 add_test(NAME install.example COMMAND bash ${IKB_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR}
   ${IKB_SOURCE_DIR})
 set_tests_properties(install.example PROPERTIES LABELS install TIMEOUT 600)
+
+# `ikbench bench` end to end on test URDFs of each shape and a built-in robot, bench.html in Chromium.
+add_test(NAME bench.end_to_end COMMAND bash ${IKB_SOURCE_DIR}/tests/bench_test.sh $<TARGET_FILE:ikbench>)
+set_tests_properties(bench.end_to_end PROPERTIES LABELS bench TIMEOUT 600 PROCESSORS 2)

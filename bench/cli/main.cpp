@@ -22,6 +22,7 @@
 #include "ikb/runner/table.hpp"
 #include "ikb/sim/robot_model.hpp"
 #include "ikb/runner/registry.hpp"
+#include "bench_command.hpp"
 #include "check_solver_command.hpp"
 #include "plugin_option.hpp"
 #include "report_command.hpp"
@@ -191,6 +192,7 @@ int main(int argc, char** argv) {
                        "Write only the PNG frames and the still (no ffmpeg needed)");
 
   const ikb::cli::SweepCommands sweeps = ikb::cli::add_sweep_commands(app);
+  const ikb::cli::BenchCommands benches = ikb::cli::add_bench_commands(app);
 
   bool list_params = false, list_trajectories = false, list_position = false;
   auto* list_cmd = app.add_subcommand("list", "List the solvers with a one-line description");
@@ -223,7 +225,7 @@ int main(int argc, char** argv) {
                         "(default: declared defaults, the KUKA LWR)");
 
   std::vector<std::string> plugins;
-  for (auto* sub : {run_cmd, sweeps.sweep, report_cmd, render_cmd, list_cmd, check_cmd})
+  for (auto* sub : {run_cmd, sweeps.sweep, report_cmd, render_cmd, list_cmd, check_cmd, benches.bench, benches.place})
     ikb::cli::add_plugin_option(*sub, plugins);
 
   try {
@@ -244,6 +246,7 @@ int main(int argc, char** argv) {
     if (*list_cmd) return list_command(list_params, list_trajectories, list_position);
     if (*schema_cmd) return std::fputs(ikb::metrics_schema_json().c_str(), stdout) < 0 ? 1 : 0;
     if (const int code = ikb::cli::run_sweep_commands(sweeps, plugins); code >= 0) return code;
+    if (const int code = ikb::cli::run_bench_commands(benches); code >= 0) return code;
     if (*render_cmd) return render_command(render);
     if (*report_cmd) return ikb::cli::report_command(report);
     if (*check_cmd) return ikb::cli::check_solver_command(check);

@@ -440,12 +440,14 @@ std::vector<MetricEntry> make_table() {
        K::count, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::joint_index)},
       {"diverged_value", "rad, rad/s or rad/s^2",
        "the value that ended the run as diverged: θᵢ (rad) of a simulated joint beyond its limit, the solver's "
-       "output θ̇ᵢ (rad/s; θ̈ᵢ in rad/s^2 at the acceleration level) or the integrated θ̇ᵢ (rad/s); null if "
-       "not finite or not one joint's",
+       "output θ̇ᵢ (rad/s; θ̈ᵢ in rad/s^2 at the acceleration level) or the integrated θ̇ᵢ (rad/s); for a run "
+       "that ran away, the error ‖r − r_d‖ (m) or |θ̇ᵢ|/θ̇maxᵢ; null if not finite",
        K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::crossed_value)},
       {"diverged_limit", "rad, rad/s or rad/s^2",
        "the bound diverged_value crossed: the joint's position limit (rad; diverged beyond it by more than 0.05 "
-       "rad), or ±1e6 for a solver output or an integrated θ̇; for a wrong-sized output, n",
+       "rad), or ±1e6 for a solver output or an integrated θ̇; for a wrong-sized output, n; runaway (checked "
+       "on every row): max(0.5 m, 2 × the error at the first row) for the error after the approach, 1000 "
+       "for |θ̇ᵢ|/θ̇maxᵢ",
        K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::crossed_limit)},
   };
   for (int i = 0; i < kStatusCount; ++i) t.push_back(time_in(static_cast<Status>(i)));

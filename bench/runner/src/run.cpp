@@ -46,7 +46,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     // (NaN when the model's inertias are placeholders: a URDF without <inertial>)
     const double ke_true = massless ? NAN : mass && !accel ? 0.5 * qdot.dot(p.H * qdot) : data.kinetic_energy(qdot);
     const double ke = mass ? ke_true : 0.5 * qdot.dot(H_fixed * qdot);
-    rec.record(t, theta, qdot, k.r, k.rd, ke, ke_true, k.rot_error);
+    if (!rec.record(t, theta, qdot, k.r, k.rd, ke, ke_true, k.rot_error)) break;  // ran away: diverged
 
     theta += sc.dt * qdot;  // eq. 32
     if (!entry.takes_bounds) theta = theta.cwiseMax(model.limits().lower).cwiseMin(model.limits().upper);

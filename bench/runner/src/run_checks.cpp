@@ -92,6 +92,12 @@ std::string describe(const Divergence& d) {
     case C::joint_velocity:
       return "the integrated velocity of " + joint + " is " + num(d.value) + " rad/s" + at +
              (std::isfinite(d.value) ? ", beyond ±" + num(d.limit) + " rad/s" : std::string(", not finite"));
+    case C::runaway_error:
+      return "runaway: the error ‖r − r_d‖ reached " + num(d.value) + " m" + at + ", beyond " + num(d.limit) +
+             " m (the larger of " + num(kRunawayError) + " m and twice the error at the start)";
+    case C::runaway_speed:
+      return "runaway: " + joint + " moved at " + num(d.value) + " times its velocity limit" + at + ", beyond " +
+             num(d.limit) + " times";
     case C::joint_position:
       if (!std::isfinite(d.value)) return joint + " at " + num(d.value) + " rad" + at + ": the simulated state is not finite";
       return joint + " at " + num(d.value) + " rad" + at + ", beyond its " + (d.value < d.limit ? "lower" : "upper") +

@@ -23,7 +23,7 @@ class RunRecorder {
   RunRecorder(const Scenario& sc, const RobotModel& model, const std::string& solver, long long steps,
               TraceMode trace = TraceMode::keep)
       : sc_(sc), solver_(solver), keep_(trace == TraceMode::keep),
-        metrics_(MetricContext{model.limits(), sc.dt, steps, model.reach()}) {
+        metrics_(MetricContext{model.limits(), sc.dt, steps, model.reach()}), velocity_(model.limits().velocity) {
     trace_.resize(keep_ ? static_cast<std::size_t>(steps) : 1);
   }
 
@@ -69,7 +69,9 @@ class RunRecorder {
   // The trace row of the last solve: θ and θ̇ of the step, the flange at θ and the desired
   // point, ‖r − r_d‖, ke = ½θ̇ᵀHθ̇ with the scenario's H, ke_true = ½θ̇ᵀM(θ)θ̇, the orientation
   // error. `servo` (dynamic mode) is what the servos did with the previous command.
-  void record(double t, const JointVec& theta, const JointVec& qdot, const Eigen::Vector3d& x,
+  // Returns false, after recording the row, when the run has run away (kRunawayError,
+  // kRunawaySpeedRatio): the run then ends as diverged.
+  bool record(double t, const JointVec& theta, const JointVec& qdot, const Eigen::Vector3d& x,
               const Eigen::Vector3d& xd, double ke, double ke_true, double err_rot,
               const ServoSample* servo = nullptr) {
     TraceRow& row = trace_[keep_ ? rows_ : 0];
@@ -96,6 +98,8 @@ class RunRecorder {
     s.err_rot = row.err_rot;
     s.servo = servo;
     metrics_.add(s);
+    if (rows_ == 1) runaway_error_ = std::max(kRunawayError, 2 * row.err);
+    return !ran_away(t, row.err, qdot);
   }
 
   // The simulated state after the step at t left the joint limits (dynamic mode, `d` from
@@ -138,6 +142,31 @@ class RunRecorder {
     return false;
   }
 
+  bool ran_away(double t, double err, const JointVec& qdot) {
+    Divergence d;
+    d.t = t;
+    if (t >= 0 && err > runaway_error_) {
+      d.cause = Divergence::Cause::runaway_error;
+      d.value = err;
+      d.limit = runaway_error_;
+    } else {
+      int joint = -1;
+      double worst = kRunawaySpeedRatio;
+      for (int j = 0; j < qdot.size(); ++j) {
+        const double ratio = std::abs(qdot(j)) / velocity_(j);
+        if (ratio > worst) worst = ratio, joint = j;
+      }
+      if (joint < 0) return false;
+      d.cause = Divergence::Cause::runaway_speed;
+      d.joint = joint;
+      d.value = worst;
+      d.limit = kRunawaySpeedRatio;
+    }
+    count(Status::diverged);
+    diverged(d);
+    return true;
+  }
+
   void diverged(const Divergence& d) {
     divergence_ = d;
     diverged_ = true;
@@ -164,6 +193,8 @@ class RunRecorder {
   double ns_ = 0;
   Divergence divergence_;
   bool diverged_ = false;
+  JointVec velocity_;            // θ̇maxᵢ
+  double runaway_error_ = INFINITY;  // max(kRunawayError, 2 × the first row's error)
   std::array<long long, kStatusCount> counts_{};
 };
 

@@ -116,7 +116,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
       servo.force_ratio = std::max(servo.force_ratio, physics.max_servo_force_ratio());
     }
     // the row of this step; the servo errors measured at its start refer to the previous command
-    rec.record(t, theta, out, x, k.rd, ke, ke_true, err_rot, &servo);
+    if (!rec.record(t, theta, out, x, k.rd, ke, ke_true, err_rot, &servo)) break;  // ran away: diverged
     // the simulation blew up or a joint left its limits: end as diverged, with the reason
     if (joint_excursion(physics.qpos(), model.limits(), t + sc.dt, divergence)) {
       rec.physics_diverged(divergence);

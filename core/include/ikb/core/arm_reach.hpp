@@ -31,22 +31,24 @@ struct ArmReach {
     return axis_point + Eigen::AngleAxisd(q1, axis) * (shoulder - axis_point);
   }
 
-  // The distance from p to the nearest point of the shoulder's arc. No allocation.
-  double shoulder_distance(const Eigen::Vector3d& p) const {
-    if (!revolute_base) return (p - shoulder).norm();
+  // The point of the shoulder's arc nearest to p. No allocation.
+  Eigen::Vector3d nearest_shoulder(const Eigen::Vector3d& p) const {
+    if (!revolute_base) return shoulder;
     const Eigen::Vector3d s = shoulder - axis_point, d = p - axis_point;
-    const double hs = s.dot(axis), hp = d.dot(axis);
-    const Eigen::Vector3d sr = s - hs * axis, pr = d - hp * axis;
-    const double rs = sr.norm(), rp = pr.norm();
-    if (rs < 1e-12 || rp < 1e-12) return (p - shoulder).norm();  // every θ₁ gives the same distance
+    const Eigen::Vector3d sr = s - s.dot(axis) * axis, pr = d - d.dot(axis) * axis;
+    if (sr.norm() < 1e-12 || pr.norm() < 1e-12) return shoulder;  // every θ₁ is as near
     // the angle θ₁ that turns the shoulder towards p, in (−π, π]
     const double phi = std::atan2(sr.cross(pr).dot(axis), sr.dot(pr));
     constexpr double kTurn = 2 * std::numbers::pi;
-    bool inside = upper - lower >= kTurn;
-    for (int k = -2; k <= 2 && !inside; ++k) inside = phi + k * kTurn >= lower && phi + k * kTurn <= upper;
-    if (inside) return std::hypot(rp - rs, hp - hs);
-    return std::min((p - shoulder_at(lower)).norm(), (p - shoulder_at(upper)).norm());
+    if (upper - lower >= kTurn) return shoulder_at(phi);
+    for (int k = -2; k <= 2; ++k)
+      if (phi + k * kTurn >= lower && phi + k * kTurn <= upper) return shoulder_at(phi + k * kTurn);
+    const Eigen::Vector3d a = shoulder_at(lower), b = shoulder_at(upper);
+    return (p - a).norm() <= (p - b).norm() ? a : b;
   }
+
+  // The distance from p to the shoulder's arc.
+  double shoulder_distance(const Eigen::Vector3d& p) const { return (p - nearest_shoulder(p)).norm(); }
 
   // How far p lies beyond the reach (> 0: unreachable); NaN if the reach is unknown.
   double beyond(const Eigen::Vector3d& p) const { return shoulder_distance(p) - radius; }

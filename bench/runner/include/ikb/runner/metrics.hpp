@@ -31,6 +31,13 @@ struct ServoSample {
   double force_ratio = 0;   // max over this step's substeps and actuators of |force| / limit
 };
 
+// A run has run away, and ends as diverged, when after the approach its error exceeds
+// max(kRunawayError, 2 × its error at the first row), or when some |θ̇ᵢ| exceeds kRunawaySpeedRatio
+// times joint i's velocity limit: no tracking solver comes near either (pinv, unbounded, peaks at
+// a few hundred times the limit where the target leaves the reach).
+inline constexpr double kRunawayError = 0.5;          // m
+inline constexpr double kRunawaySpeedRatio = 1000.0;  // |θ̇ᵢ| / θ̇maxᵢ
+
 // Why a run ended as diverged, carried by the sample of the step where it did (the diverged_*
 // metrics and Summary::diverged_reason). `joint` is 0-based, -1 when no single joint is to blame.
 struct Divergence {
@@ -40,6 +47,8 @@ struct Divergence {
     output_value,     // the solver's output for `joint` is `value`: non-finite or beyond ±`limit`
     joint_velocity,   // acceleration level: the integrated θ̇ of `joint` is non-finite or beyond ±`limit`
     joint_position,   // dynamic mode: θ of `joint` is `value`, non-finite or beyond its position limit `limit`
+    runaway_error,    // after the approach, ‖r − r_d‖ = `value` m is beyond `limit` (kRunawayError or 2 e_start)
+    runaway_speed,    // |θ̇ of `joint`| is `value` times its velocity limit, beyond `limit` (kRunawaySpeedRatio)
   };
   Cause cause = Cause::solver_status;
   double t = 0;       // s: the step whose solve failed, or the time of the state that is tested

@@ -1,0 +1,142 @@
+// Start postures by inverse kinematics (placement.hpp, step 4) and the wrist path of each.
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "ikb/place/placement.hpp"
+#include "ikb/sim/robot_data.hpp"
+#include "ikb/sim/robot_model.hpp"
+#include "ikb/solvers/position_solver.hpp"
+#include "ikb/trajectories/orientation.hpp"
+#include "ikb/trajectories/trajectory.hpp"
+
+namespace ikb::place_detail {
+namespace {
+
+constexpr double kInside = 0.05;     // a start posture keeps 5 % of each range from the limits
+constexpr double kMinSigma = 0.05;   // m/rad: the smallest singular value of the position Jacobian
+constexpr double kDistinct = 0.2;    // rad: postures differ by at least this in some joint
+
+// [lo, hi] shrunk by kInside of the range (unchanged for a joint without finite limits)
+void inner_limits(const JointLimits& lim, JointVec& lo, JointVec& hi) {
+  lo = lim.lower;
+  hi = lim.upper;
+  for (int j = 0; j < lo.size(); ++j)
+    if (std::isfinite(lo(j)) && std::isfinite(hi(j))) {
+      const double m = kInside * (hi(j) - lo(j));
+      lo(j) += m, hi(j) -= m;
+    }
+}
+
+// Damped least squares on the position from q, clamped to [lo, hi]; the final distance, m.
+double reach_point(RobotData& data, int site, const Eigen::Vector3d& target, const JointVec& lo,
+                   const JointVec& hi, JointVec& q) {
+  PositionJacobian J(3, q.size());
+  double err = INFINITY;
+  for (int it = 0; it < 300; ++it) {
+    data.set_positions(q);
+    const Eigen::Vector3d e = target - data.site_position(site);
+    err = e.norm();
+    if (err < 1e-7) break;
+    data.site_jacobian(site, J);
+    const Eigen::Matrix3d A = J * J.transpose() + 1e-4 * Eigen::Matrix3d::Identity();
+    JointVec dq = J.transpose() * A.ldlt().solve(e);
+    const double n = dq.norm();
+    if (n > 0.3) dq *= 0.3 / n;
+    q = (q + dq).cwiseMax(lo).cwiseMin(hi);
+  }
+  return err;
+}
+
+double sigma_min(const PositionJacobian& J) {
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(J)).singularValues().minCoeff();
+}
+
+}  // namespace
+
+void find_postures(PlacedPath& path, const RobotModel& model, int site, const PlaceOptions& o) {
+  const auto traj = make_trajectory(*find_trajectory(path.type), path.params);
+  const Eigen::Vector3d r0 = traj->position(0);
+  const ArmReach& reach = model.reach();
+  const double offset = path.approach > 0 ? kStartOffset : 0.0;
+  const Eigen::Vector3d target =
+      reach.valid() ? Eigen::Vector3d(r0 + offset * (reach.nearest_shoulder(r0) - r0).normalized()) : r0;
+  RobotData data(model);
+  JointVec lo, hi;
+  inner_limits(model.limits(), lo, hi);
+  PositionJacobian J(3, model.dof());
+  std::uint64_t rng = o.seed ^ 0x9e3779b97f4a7c15ULL;
+  const int attempts = 30 * o.postures;
+  for (int a = 0; a < attempts && static_cast<int>(path.postures.size()) < o.postures; ++a) {
+    JointVec q = a == 0 ? mid_range(model.limits().lower, model.limits().upper) : JointVec();
+    if (a > 0) random_posture(model.limits().lower, model.limits().upper, rng, q);
+    q = q.cwiseMax(lo).cwiseMin(hi);
+    if (reach_point(data, site, target, lo, hi, q) > 1e-5) continue;
+    data.set_positions(q);
+    data.site_jacobian(site, J);
+    if (sigma_min(J) < kMinSigma) continue;
+    const bool distinct = std::all_of(path.postures.begin(), path.postures.end(), [&](const JointVec& p) {
+      return (p - q).cwiseAbs().maxCoeff() > kDistinct;
+    });
+    if (!distinct) continue;
+    for (int j = 0; j < q.size(); ++j) q(j) = std::round(q(j) * 1e6) / 1e6;  // as written in YAML
+    path.postures.push_back(q);
+  }
+  if (static_cast<int>(path.postures.size()) < o.postures)
+    path.note += std::string(path.note.empty() ? "" : "; ") + std::to_string(path.postures.size()) + " of " +
+                 std::to_string(o.postures) + " start postures found in " + std::to_string(attempts) + " attempts";
+}
+
+// For each start posture at the held point: the wrist joint j (one of the last three) and the
+// value v (0 or ±π) at which the 6 × n Jacobian is nearest to singular; the posture is moved to
+// q_j = v ± 0.5 rad, the flange held where it then is, and the flange turned by ∓1 rad about
+// joint j's axis and back, so that the wrist passes through its alignment twice.
+void design_wrist(PlacedPath& path, const RobotModel& model, int site, const PlaceOptions& o) {
+  find_postures(path, model, site, o);
+  const JointLimits& lim = model.limits();
+  RobotData data(model);
+  const int n = model.dof();
+  PositionJacobian Jp(3, n), Jr(3, n);
+  std::vector<JointVec> kept;
+  for (JointVec q : path.postures) {
+    double best = INFINITY;
+    int joint = -1;
+    double value = 0;
+    for (int j = std::max(0, n - 3); j < n; ++j)
+      for (const double v : {0.0, std::numbers::pi, -std::numbers::pi}) {
+        // v inside the range with room for 0.5 rad on one side at least
+        if (v < lim.lower(j) || v > lim.upper(j) || (v - 0.5 < lim.lower(j) && v + 0.5 > lim.upper(j))) continue;
+        JointVec t = q;
+        t(j) = v;
+        data.set_positions(t);
+        data.site_jacobian(site, Jp, Jr);
+        Eigen::Matrix<double, 6, Eigen::Dynamic> J6(6, n);
+        J6 << Jp, Jr;
+        const double s = Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(J6)).singularValues().minCoeff();
+        if (s < best) best = s, joint = j, value = v;
+      }
+    if (joint < 0) continue;
+    const double side = value + 0.5 <= lim.upper(joint) ? 0.5 : -0.5;
+    q(joint) = value + side;
+    data.set_positions(q);
+    data.site_jacobian(site, Jp, Jr);
+    const Eigen::Vector3d p = data.site_position(site);
+    const Eigen::Vector3d axis = Jr.col(joint).normalized();  // joint j's axis in the world
+    ParamSet keys = path.params;
+    keys.set_values("from", {p.x(), p.y(), p.z()});
+    keys.set_values("to", {p.x(), p.y(), p.z()});
+    ParamSet turn(orientation_params());
+    turn.set_values("axis", {axis.x(), axis.y(), axis.z()});
+    turn.set_text("frame", "world");
+    turn.set_values("angle", {-2 * side});
+    turn.set_values("period", {path.duration});
+    kept.push_back(q);
+    path.posture_params.push_back(keys);
+    path.posture_orientation.push_back(turn);
+  }
+  path.postures = kept;
+}
+
+}  // namespace ikb::place_detail

@@ -1,0 +1,73 @@
+#!/bin/bash
+# `ikbench bench` end to end, unedited, on URDFs of each shape users bring (an offset shoulder, a
+# tree with a moving gripper, continuous joints, no inertials) and on a built-in robot: every
+# standard path placed with a start posture, bench.json/md written; on the offset-shoulder arm
+# the reach path ends 5 cm (±5 mm) beyond the true reach and time_unreachable_s > 0; bench.html
+# renders in headless Chromium with every image loaded (skipped without chromium).
+#   tests/bench_test.sh [IKBENCH_BINARY]
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+IKBENCH="${1:-$ROOT/build/release/bin/ikbench}"
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+fail() { echo "bench_test: FAIL: $*" >&2; exit 1; }
+quick=(--postures 1 --pose-samples 50 --solver dls --solver qp-exact --solver bounded-lm --jobs 2)
+run() {  # NAME ROBOT [options]
+    local name=$1; shift
+    "$IKBENCH" bench "$@" "${quick[@]}" --out "$TMP/$name" >"$TMP/$name.log" 2>&1 || fail "$name: $(tail -3 "$TMP/$name.log")"
+    /usr/bin/python3 - "$TMP/$name" "$name" <<'PY' || fail "$name: bench.json"
+import json, sys
+d, name = sys.argv[1], sys.argv[2]
+b = json.load(open(d + "/bench.json"))
+paths = {p["path"]: p for p in b["paths"]}
+assert set(paths) >= {"figure_eight", "circle", "line", "lissajous", "waypoints", "reach", "elbow", "wrist"}, paths
+for p in b["paths"]:
+    assert p["postures"] >= 1, p
+assert {r["path"] for r in b["results"]} >= set(paths) | {"pose_reaching"}
+assert all(r["status"] != "failed" for r in b["results"]), [r for r in b["results"] if r["status"] == "failed"]
+assert {s["family"] for s in b["scores"]} == {"tracking", "stretch", "wrist", "pose_reaching"}
+assert all(s["pick"] for s in b["scores"])
+if name == "offset":
+    for r in b["results"]:
+        if r["path"] == "reach":
+            assert abs(r["max_beyond_reach_m"] - 0.05) <= 0.005, r["max_beyond_reach_m"]
+            assert r["time_unreachable_s"] > 0, r
+md = open(d + "/bench.md").read()
+assert "## tracking" in md and "**Pick " in md
+PY
+}
+run offset "$ROOT/tests/data/offset_shoulder.urdf" --ee-link tool0
+run tree "$ROOT/tests/data/tree_gripper.urdf" --ee-link flange
+run continuous "$ROOT/tests/data/continuous6.urdf" --ee-link tool0
+run massless "$ROOT/tests/data/no_inertia.urdf" --ee-link tool
+run lwr kuka_lwr
+# bad input: a name that is neither a robot nor a URDF, a URDF without --ee-link
+"$IKBENCH" bench no_such_robot --out "$TMP/x" >/dev/null 2>"$TMP/err" && fail "no_such_robot accepted"
+grep -q "neither a built-in robot (.*kuka_lwr.*) nor a .urdf file" "$TMP/err" || fail "no_such_robot: $(cat "$TMP/err")"
+"$IKBENCH" bench "$ROOT/tests/data/tree_gripper.urdf" --out "$TMP/y" >/dev/null 2>"$TMP/err" && fail "no --ee-link accepted"
+grep -q -- "--ee-link: required with a URDF" "$TMP/err" || fail "no --ee-link: $(cat "$TMP/err")"
+
+CHROMIUM="$(command -v chromium || true)"
+[ -n "$CHROMIUM" ] || { echo "bench_test: ok (chromium not found: bench.html not rendered)"; exit 0; }
+H="$TMP/offset"
+n_img=$(grep -o "<img " "$H/bench.html" | wc -l)
+[ "$n_img" -ge 4 ] || fail "bench.html has $n_img images"
+cat > "$H/.check.js" <<'JS'
+window.addEventListener("load", function () {
+  var bad = [];
+  for (var i = 0; i < document.images.length; i++) {
+    var im = document.images[i];
+    if (!im.complete || im.naturalWidth < 100 || im.naturalHeight < 100) bad.push("BROKEN " + im.getAttribute("src"));
+  }
+  var p = document.createElement("pre"); p.id = "ikb-check";
+  p.textContent = "IKB-CHECK images=" + document.images.length + " bad=" + bad.length + " " + bad.join("; ");
+  document.body.appendChild(p);
+});
+JS
+sed 's#</body>#<script src=".check.js"></script></body>#' "$H/bench.html" > "$H/.check.html"
+timeout 120 "$CHROMIUM" --headless --no-sandbox --disable-gpu --allow-file-access-from-files \
+    --virtual-time-budget=10000 --dump-dom "file://$H/.check.html" > "$TMP/dom.html" 2>"$TMP/chromium.log" \
+    || fail "chromium exited $?: $(tail -2 "$TMP/chromium.log")"
+line=$(grep -o 'IKB-CHECK[^<]*' "$TMP/dom.html" || true)
+echo "$line" | grep -q "images=$n_img bad=0 " || fail "bench.html in chromium: ${line:-the check did not run}"
+echo "bench_test: ok ($line)"
