@@ -27,8 +27,8 @@ PlacedPath path(std::string name, PathFamily family, std::string type, double pe
 
 std::vector<PlacedPath> standard_paths() {
   std::vector<PlacedPath> out;
-  // the paper's figure-eight (eq. 29) with its A, C, D and k, two periods
-  out.push_back(path("figure_eight", PathFamily::tracking, "figure_eight", 2, {}));
+  // the paper's figure-eight (eq. 29) with its A, C, D and k, for the paper's T = 60 s
+  out.push_back(path("figure_eight", PathFamily::tracking, "figure_eight", 60 * 0.4 / std::numbers::pi, {}));
   out.push_back(path("circle", PathFamily::tracking, "circle", 1,
                      {{"center", {0, 0.5, 0.6}}, {"radius", {0.15}}, {"normal", {0, 1, 0}}, {"rate", {0.5}}}));
   out.push_back(path("line", PathFamily::tracking, "line", 2,

@@ -392,11 +392,14 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   long long seed = static_cast<long long>(s.seed);
   f.integer("seed", seed, 0, (1LL << 62));
   s.seed = static_cast<std::uint64_t>(seed);
+  // the default posture: θᵢ = 0, or the middle of joint i's range where 0 lies outside it
+  for (int j = 0; j < n; ++j)
+    if (robot->limits().lower(j) > 0 || robot->limits().upper(j) < 0)
+      s.initial_posture(j) = 0.5 * (robot->limits().lower(j) + robot->limits().upper(j));
   f.vector("initial_posture", s.initial_posture, any, "finite angles in rad, one per joint of the model");
   std::string why;
   if (const int j = outside_limits(s.initial_posture, robot->limits(), why); j >= 0) {
     const std::string field = "initial_posture[" + std::to_string(j) + "]";
-    if (!f.has("initial_posture")) f.fail(YAML::Node(), field, "not given, so 0; " + why + " in " + s.model);
     const YAML::Node posture = f.child("initial_posture");
     f.fail(posture[static_cast<std::size_t>(j)], field, why + " in " + s.model);
   }

@@ -28,7 +28,7 @@ namespace ikb {
 class RobotModel;
 
 inline constexpr double kFloor = 0.1;         // m above z = 0
-inline constexpr double kStartOffset = 0.03;  // m from r_d(0)
+inline constexpr double kStartOffset = 0.0424;  // m from r_d(0): the paper scenario's start offset
 
 struct PlaceOptions {
   int samples = 4000;       // postures sampled for the dexterous region
