@@ -116,7 +116,7 @@ void expect_bad(const std::string& name, const std::string& grid, const std::str
 TEST(Sweep, BadInputsExitTwoWithOneLineAndNoFiles) {
   expect_bad("unknown", "  trajectory.kk: [0.1]\n  solver: [dls]\n",
              "grid: trajectory.kk = 0.1: " IKB_SOURCE_DIR "/scenarios/figure8.yaml: trajectory.kk: unknown key; "
-             "valid keys here: A, C, D, k, orientation, type");
+             "valid keys here: A, C, D, center, k, orientation, rotation, scale, type");
   expect_bad("unknown_top", "  solver: [dls]\n  mu_pp: [1]\n", "grid: mu_pp = 1");
   expect_bad("empty", "  trajectory.k: []\n", "grid: trajectory.k: empty list");
   expect_bad("type", "  solver: [dls]\n  mu_p: [10, fast]\n", "grid: mu_p = fast");

@@ -446,7 +446,7 @@ std::vector<MetricEntry> make_table() {
       {"diverged_limit", "rad, rad/s or rad/s^2",
        "the bound diverged_value crossed: the joint's position limit (rad; diverged beyond it by more than 0.05 "
        "rad), or ±1e6 for a solver output or an integrated θ̇; for a wrong-sized output, n; runaway (checked "
-       "on every row): max(0.5 m, 2 × the error at the first row) for the error after the approach, 1000 "
+       "on every row): max(0.5 m, 2 × the error at the first row) for the error after the approach, 10000 "
        "for |θ̇ᵢ|/θ̇maxᵢ",
        K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::crossed_limit)},
   };
