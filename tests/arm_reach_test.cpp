@@ -52,9 +52,7 @@ TEST(OffsetShoulderReach, RIsTheLargestDistanceFromTheShoulderOnItsArc) {
   const ArmReach& reach = model.reach();
   ASSERT_TRUE(reach.revolute_base);
   // the shoulder is 0.26 m off joint 1's axis
-  Eigen::Vector3d off = reach.shoulder - reach.axis_point;
-  off -= off.dot(reach.axis) * reach.axis;
-  EXPECT_NEAR(off.norm(), 0.26, 1e-9);
+  EXPECT_NEAR(reach.radial(reach.shoulder).norm(), 0.26, 1e-9);
   RobotData data(model);
   const int ee = model.site_id("ee");
   std::mt19937 rng(5);
@@ -80,9 +78,7 @@ TEST(OffsetShoulderReach, BruteForceIkAgreesOnBothSidesOfTheBoundary) {
     SCOPED_TRACE(q1);
     // outwards from the shoulder at θ₁ = q1, horizontally, away from joint 1's axis
     const Eigen::Vector3d s = reach.shoulder_at(q1);
-    Eigen::Vector3d u = s - reach.axis_point;
-    u -= u.dot(reach.axis) * reach.axis;
-    u.normalize();
+    const Eigen::Vector3d u = reach.radial(s).normalized();
     const Eigen::Vector3d inside = s + (reach.radius - 0.01) * u, beyond = s + (reach.radius + 0.05) * u;
     EXPECT_NEAR(reach.beyond(inside), -0.01, 1e-9);
     EXPECT_NEAR(reach.beyond(beyond), 0.05, 1e-9);

@@ -47,27 +47,9 @@ grep -q "neither a built-in robot (.*kuka_lwr.*) nor a .urdf file" "$TMP/err" ||
 "$IKBENCH" bench "$ROOT/tests/data/tree_gripper.urdf" --out "$TMP/y" >/dev/null 2>"$TMP/err" && fail "no --ee-link accepted"
 grep -q -- "--ee-link: required with a URDF" "$TMP/err" || fail "no --ee-link: $(cat "$TMP/err")"
 
-CHROMIUM="$(command -v chromium || true)"
-[ -n "$CHROMIUM" ] || { echo "bench_test: ok (chromium not found: bench.html not rendered)"; exit 0; }
-H="$TMP/offset"
-n_img=$(grep -o "<img " "$H/bench.html" | wc -l)
-[ "$n_img" -ge 4 ] || fail "bench.html has $n_img images"
-cat > "$H/.check.js" <<'JS'
-window.addEventListener("load", function () {
-  var bad = [];
-  for (var i = 0; i < document.images.length; i++) {
-    var im = document.images[i];
-    if (!im.complete || im.naturalWidth < 100 || im.naturalHeight < 100) bad.push("BROKEN " + im.getAttribute("src"));
-  }
-  var p = document.createElement("pre"); p.id = "ikb-check";
-  p.textContent = "IKB-CHECK images=" + document.images.length + " bad=" + bad.length + " " + bad.join("; ");
-  document.body.appendChild(p);
-});
-JS
-sed 's#</body>#<script src=".check.js"></script></body>#' "$H/bench.html" > "$H/.check.html"
-timeout 120 "$CHROMIUM" --headless --no-sandbox --disable-gpu --allow-file-access-from-files \
-    --virtual-time-budget=10000 --dump-dom "file://$H/.check.html" > "$TMP/dom.html" 2>"$TMP/chromium.log" \
-    || fail "chromium exited $?: $(tail -2 "$TMP/chromium.log")"
-line=$(grep -o 'IKB-CHECK[^<]*' "$TMP/dom.html" || true)
-echo "$line" | grep -q "images=$n_img bad=0 " || fail "bench.html in chromium: ${line:-the check did not run}"
+# bench.html in Chromium: every image loaded, whole and not blank (77: no chromium)
+status=0
+line=$(bash "$ROOT/tests/html_images_check.sh" "$TMP/offset/bench.html" 4) || status=$?
+[ "$status" -eq 77 ] && { echo "bench_test: ok (chromium not found: bench.html not rendered)"; exit 0; }
+[ "$status" -eq 0 ] || fail "bench.html in chromium: $line"
 echo "bench_test: ok ($line)"

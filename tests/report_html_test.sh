@@ -26,31 +26,6 @@ for f in "$TMP/r/report.md" "$TMP/r/report.html" "$TMP/r/figures/figures.json"; 
     if grep -q -e "$ROOT" -e "$TMP" "$f"; then fail "$f names an absolute path: $(grep -o -m1 -e "$ROOT[^ \"]*" -e "$TMP[^ \"]*" "$f")"; fi
 done
 
-# Chromium: a copy of report.html next to it with a check that runs after every image loaded.
-n_img=$(grep -o "<img " "$TMP/r/report.html" | wc -l)
-[ "$n_img" -ge 10 ] || fail "report.html has $n_img images"
-cat > "$TMP/r/.check.js" <<'JS'
-window.addEventListener("load", function () {
-  var bad = [];
-  for (var i = 0; i < document.images.length; i++) {
-    var im = document.images[i], src = im.getAttribute("src");
-    if (!im.complete || im.naturalWidth < 100 || im.naturalHeight < 100) { bad.push("BROKEN " + src); continue; }
-    var c = document.createElement("canvas"); c.width = 200; c.height = 150;
-    var g = c.getContext("2d"); g.drawImage(im, 0, 0, 200, 150);
-    var d = g.getImageData(0, 0, 200, 150).data, ink = 0;
-    for (var k = 0; k < d.length; k += 4) if (d[k] < 200 || d[k + 1] < 200 || d[k + 2] < 200) ink++;
-    if (ink < 300) bad.push("EMPTY " + src + " (" + ink + " dark pixels)");
-  }
-  var p = document.createElement("pre"); p.id = "ikb-check";
-  p.textContent = "IKB-CHECK images=" + document.images.length + " bad=" + bad.length + " " + bad.join("; ");
-  document.body.appendChild(p);
-});
-JS
-sed 's#</body>#<script src=".check.js"></script></body>#' "$TMP/r/report.html" > "$TMP/r/.check.html"
-timeout 120 "$CHROMIUM" --headless --no-sandbox --disable-gpu --allow-file-access-from-files \
-    --virtual-time-budget=20000 --dump-dom "file://$TMP/r/.check.html" > "$TMP/dom.html" 2>"$TMP/chromium.log" \
-    || fail "chromium exited $?: $(tail -2 "$TMP/chromium.log")"
-line=$(grep -o 'IKB-CHECK[^<]*' "$TMP/dom.html" || true)
-[ -n "$line" ] || fail "the check did not run in chromium: $(tail -2 "$TMP/chromium.log")"
-echo "$line" | grep -q "images=$n_img bad=0 " || fail "$line"
+# Chromium: every image loaded, whole and not blank.
+line=$(bash "$ROOT/tests/html_images_check.sh" "$TMP/r/report.html" 10) || fail "$line"
 echo "report_html_test: ok ($line)"

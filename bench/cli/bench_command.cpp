@@ -5,16 +5,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include "data_dir.hpp"
 #include "ikb/core/error.hpp"
+#include "ikb/runner/output.hpp"
 #include "ikb/runner/registry.hpp"
-#include "ikb/runner/scenario.hpp"
 #include "ikb/runner/shard.hpp"
 #include "ikb/runner/sweep_dir.hpp"
-#include "ikb/sim/model_cache.hpp"
-#include "ikb/sim/robot_model.hpp"
 #include "ikb/suite/bench.hpp"
 
 namespace ikb::cli {
@@ -56,23 +53,17 @@ RobotSource resolve_robot(const BenchCliOptions& o, const fs::path& scenarios) {
   return {urdf.stem().string(), f};
 }
 
-fs::path out_dir(const BenchCliOptions& o, const std::string& command, const std::string& label) {
-  return o.out.empty() ? fs::path("out") / command / label : fs::path(o.out);
-}
-
-int place_command(const BenchCliOptions& o) {
-  const fs::path probe = out_dir(o, "place", "x");
-  const fs::path dir = o.out.empty() ? fs::path("out") / "place" : fs::path(o.out);
-  fs::create_directories(dir / "scenarios");
-  const RobotSource src = resolve_robot(o, dir / "scenarios");
-  (void)probe;
-  std::ofstream(dir / "scenarios" / "robot.yaml") << src.fragment;
-  const Scenario robot = load_scenario((dir / "scenarios" / "robot.yaml").string());
+PlaceOptions place_options(const BenchCliOptions& o) {
   PlaceOptions po;
   po.postures = o.postures;
   po.samples = o.samples;
-  const Placement p = place_robot(*shared_model(robot.model), robot.site, po, src.label);
-  std::ofstream(dir / "place.yaml") << placement_yaml(p);
+  return po;
+}
+
+int place_command(const BenchCliOptions& o) {
+  const fs::path dir = o.out.empty() ? fs::path("out") / "place" : fs::path(o.out);
+  const RobotSource src = resolve_robot(o, dir / "scenarios");
+  const Placement p = place_in(src.label, src.fragment, dir, place_options(o));
   std::fputs(placement_summary(p).c_str(), stdout);
   std::printf("-> %s (reach, region, and per path its trajectory block and start postures)\n",
               (dir / "place.yaml").c_str());
@@ -87,7 +78,6 @@ int bench_command(const BenchCliOptions& o) {
     const fs::path urdf(o.robot);
     dir = fs::path("out") / "bench" / (urdf.extension() == ".urdf" ? urdf.stem() : urdf);
   }
-  fs::create_directories(dir / "scenarios");
   const RobotSource src = resolve_robot(o, dir / "scenarios");
   std::vector<std::string> solvers, position;
   if (o.solvers.empty()) {
@@ -101,10 +91,7 @@ int bench_command(const BenchCliOptions& o) {
                             pose_reaching_solver_names());
     }
   }
-  PlaceOptions po;
-  po.postures = o.postures;
-  po.samples = o.samples;
-  const BenchPlan plan = plan_bench(src.label, src.fragment, dir, po, solvers, position, o.pose_samples);
+  const BenchPlan plan = plan_bench(src.label, src.fragment, dir, place_options(o), solvers, position, o.pose_samples);
   std::fputs(placement_summary(plan.placement).c_str(), stdout);
   SweepRunOptions ro;
   ro.jobs = o.jobs;
@@ -120,9 +107,8 @@ int bench_command(const BenchCliOptions& o) {
   const std::vector<BenchResult> results = bench_results(plan, read_case_files(dir / "sweep"));
   const std::vector<FamilyRanking> ranking = score_bench(results);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::ofstream(dir / "bench.json") << bench_json(plan, results, ranking, wall);
-  const std::string md = bench_markdown(plan, ranking, wall);
-  std::ofstream(dir / "bench.md") << md;
+  write_file_atomic(dir / "bench.json", bench_json(plan, results, ranking, wall));
+  write_file_atomic(dir / "bench.md", bench_markdown(plan, ranking, wall));
   if (!o.no_figures) {
     const std::string script = (data_dir() / "scripts" / "bench_report.py").string();
     const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir.string() + "'";

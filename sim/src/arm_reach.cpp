@@ -28,9 +28,7 @@ ArmReach compute_arm_reach(const mjModel* m, int site) {
   // joint 1 is held at 0 when it is a hinge (it only swings the shoulder along its arc)
   // (a shoulder on joint 1's axis keeps its distance whatever joint 1 does: it may move, and the
   // search then has all n joints)
-  Eigen::Vector3d off = out.shoulder - out.axis_point;
-  off -= off.dot(out.axis) * out.axis;
-  const int first = out.revolute_base && off.norm() > 1e-9 ? 1 : 0;
+  const int first = out.revolute_base && out.radial(out.shoulder).norm() > 1e-9 ? 1 : 0;
 
   Eigen::MatrixXd jac(3, n);
   std::vector<double> jp(static_cast<std::size_t>(3 * n));

@@ -1,6 +1,7 @@
 // Fitting a standard path into the dexterous region (placement.hpp, step 3).
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "ikb/place/placement.hpp"
 #include "ikb/trajectories/trajectory.hpp"
@@ -20,9 +21,7 @@ struct Slack {
 
   double shell(const Eigen::Vector3d& p) const {
     const double d = reach.shoulder_distance(p);
-    Eigen::Vector3d off = p - reach.axis_point;
-    off -= off.dot(reach.axis) * reach.axis;
-    return std::min({(R - 0.15 * R) - d, d - 0.3 * R, off.norm() - 0.15 * R, p.z() - kFloor});
+    return std::min({(R - 0.15 * R) - d, d - 0.3 * R, reach.radial(p).norm() - 0.15 * R, p.z() - kFloor});
   }
   double operator()(const Eigen::Vector3d& p) const {
     double nearest = INFINITY;
@@ -40,7 +39,7 @@ double path_slack(const Trajectory& t, double duration, const Slack& slack) {
 // The yaw that turns a path drawn facing +y to face away from joint 1's axis at c.
 double facing_yaw(const ArmReach& reach, const Eigen::Vector3d& c) {
   const Eigen::Vector3d d = c - reach.axis_point;
-  return std::atan2(d.y(), d.x()) - M_PI / 2;
+  return std::atan2(d.y(), d.x()) - std::numbers::pi / 2;
 }
 
 // Along the ray from the shoulder's arc through `from`, the point where beyond() = target.

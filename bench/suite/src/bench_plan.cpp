@@ -1,9 +1,7 @@
 // The plan of `ikbench bench`: the placement, one scenario file per path and start posture, and
 // the sweep over them (bench.hpp).
-#include <fstream>
-
-#include "ikb/core/error.hpp"
 #include "ikb/runner/case_id.hpp"
+#include "ikb/runner/output.hpp"
 #include "ikb/runner/scenario.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/sim/robot_model.hpp"
@@ -14,12 +12,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out.flush()) throw InputError(file.string() + ": cannot be written");
-}
-
 std::string posture_yaml(const JointVec& q) {
   std::string out = "[";
   for (int j = 0; j < q.size(); ++j) out += (j ? ", " : "") + number_text(q(j));
@@ -28,17 +20,23 @@ std::string posture_yaml(const JointVec& q) {
 
 }  // namespace
 
+Placement place_in(const std::string& label, const std::string& robot_fragment, const fs::path& dir,
+                   const PlaceOptions& options) {
+  const fs::path scenarios = dir / "scenarios";
+  fs::create_directories(scenarios);
+  write_file_atomic(scenarios / "robot.yaml", robot_fragment);
+  const Scenario robot = load_scenario((scenarios / "robot.yaml").string());
+  Placement placement = place_robot(*shared_model(robot.model), robot.site, options, label);
+  write_file_atomic(dir / "place.yaml", placement_yaml(placement));
+  return placement;
+}
+
 BenchPlan plan_bench(const std::string& label, const std::string& robot_fragment, const fs::path& dir,
                      const PlaceOptions& options, const std::vector<std::string>& solvers,
                      const std::vector<std::string>& position_solvers, int pose_samples) {
   BenchPlan plan;
   const fs::path scenarios = dir / "scenarios";
-  fs::create_directories(scenarios);
-  write_text(scenarios / "robot.yaml", robot_fragment);
-  const Scenario robot = load_scenario((scenarios / "robot.yaml").string());
-  const RobotModel& model = *shared_model(robot.model);
-  plan.placement = place_robot(model, robot.site, options, label);
-  write_text(dir / "place.yaml", placement_yaml(plan.placement));
+  plan.placement = place_in(label, robot_fragment, dir, options);
 
   Sweep& sw = plan.sweep;
   sw.name = "bench_" + label;
@@ -71,7 +69,7 @@ BenchPlan plan_bench(const std::string& label, const std::string& robot_fragment
       text += "trajectory: " + trajectory_yaml(path, i) + "\n";
       text += "solvers: [" + (solvers.empty() ? std::string("dls") : solvers.front()) + "]\n";
       const fs::path file = scenarios / (path.name + "_" + std::to_string(i) + ".yaml");
-      write_text(file, text);
+      write_file_atomic(file, text);
       plan_text += text;
       add_cases(file.string(), path.name, to_string(path.family), static_cast<int>(i), solvers);
     }
@@ -81,7 +79,7 @@ BenchPlan plan_bench(const std::string& label, const std::string& robot_fragment
     text += "extends: robot.yaml\nname: " + label + "_pose_reaching\ntask: pose_reaching\n";
     text += "pose_reaching: {samples: " + std::to_string(pose_samples) + "}\nsolvers: [" + position_solvers.front() + "]\n";
     const fs::path file = scenarios / "pose_reaching.yaml";
-    write_text(file, text);
+    write_file_atomic(file, text);
     plan_text += text;
     add_cases(file.string(), "pose_reaching", "pose_reaching", 0, position_solvers);
   }

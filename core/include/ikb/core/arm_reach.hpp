@@ -31,11 +31,16 @@ struct ArmReach {
     return axis_point + Eigen::AngleAxisd(q1, axis) * (shoulder - axis_point);
   }
 
+  // The part of p − axis_point perpendicular to joint 1's axis: p's offset from that axis.
+  Eigen::Vector3d radial(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d d = p - axis_point;
+    return d - d.dot(axis) * axis;
+  }
+
   // The point of the shoulder's arc nearest to p. No allocation.
   Eigen::Vector3d nearest_shoulder(const Eigen::Vector3d& p) const {
     if (!revolute_base) return shoulder;
-    const Eigen::Vector3d s = shoulder - axis_point, d = p - axis_point;
-    const Eigen::Vector3d sr = s - s.dot(axis) * axis, pr = d - d.dot(axis) * axis;
+    const Eigen::Vector3d sr = radial(shoulder), pr = radial(p);
     if (sr.norm() < 1e-12 || pr.norm() < 1e-12) return shoulder;  // every θ₁ is as near
     // the angle θ₁ that turns the shoulder towards p, in (−π, π]
     const double phi = std::atan2(sr.cross(pr).dot(axis), sr.dot(pr));

@@ -23,8 +23,12 @@ struct BenchPlan {
   std::vector<int> case_posture;
 };
 
-// Writes DIR/scenarios/robot.yaml (`robot_fragment`, YAML text of the robot's keys), places the
-// paths, writes DIR/place.yaml and a scenario per path and posture, and builds the sweep over them
+// Writes DIR/scenarios/robot.yaml (`robot_fragment`, YAML text of the robot's keys), loads the
+// robot from it, places the standard paths and writes DIR/place.yaml (`ikbench place`).
+Placement place_in(const std::string& robot_label, const std::string& robot_fragment, const std::filesystem::path& dir,
+                   const PlaceOptions& options);
+
+// place_in, then a scenario per path and posture, and builds the sweep over them
 // with `solvers` (velocity solvers) and `position_solvers` (pose reaching; none: no pose-reaching
 // case). `pose_samples`: queries of the pose-reaching set.
 BenchPlan plan_bench(const std::string& robot_label, const std::string& robot_fragment, const std::filesystem::path& dir,
