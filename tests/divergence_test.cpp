@@ -11,6 +11,7 @@
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/run_checks.hpp"
+#include "ikb/runner/scenario.hpp"
 #include "ikb/sim/model_cache.hpp"
 
 namespace ikb {
@@ -73,6 +74,36 @@ TEST(Divergence, AKinematicRunWhoseSolverOutputBlowsUpNamesTheJointAndTheValue) 
   EXPECT_NE(s.diverged_reason.find("at t = 0 s, beyond ±1e+06"), std::string::npos) << s.diverged_reason;
 }
 
+// Runaway (metrics.hpp): θ̇ above 10⁴ × the velocity limit but below 1e6 rad/s ends the run at
+// that row; an error beyond max(0.5 m, 2 × the start's) after the approach does too.
+TEST(Divergence, AJointSpeedFarBeyondItsLimitIsARunaway) {
+  // a gain of 1e6 /s on the start's 4.2 cm error asks for ~4e4 m/s: θ̇ ≫ 1e4 × 1.7 rad/s, < 1e6
+  const Scenario sc = paper_with("fast", "duration: 0.1\ntracking_gain: 1e6\napproach: {duration: 0}\n");
+  const Summary s = run_one(sc, "pinv").summary;
+  ASSERT_EQ(s.status, "diverged");
+  EXPECT_EQ(s.metric("diverged_at_s"), 0.0);
+  EXPECT_EQ(s.metric("diverged_limit"), kRunawaySpeedRatio);
+  EXPECT_GT(s.metric("diverged_value"), kRunawaySpeedRatio);
+  EXPECT_EQ(s.diverged_reason.rfind("runaway: joint ", 0), 0u) << s.diverged_reason;
+  EXPECT_NE(s.diverged_reason.find("times its velocity limit at t = 0 s, beyond 1e+04 times"), std::string::npos)
+      << s.diverged_reason;
+}
+
+TEST(Divergence, AnErrorThatRunsAwayAfterTheApproachEndsTheRun) {
+  // kdl-pinv (unbounded) loses the UR5e's elbow path at the stretched elbow
+  const Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/ur5e/elbow.yaml");
+  const RunResult r = run_one(sc, "kdl-pinv");
+  const Summary& s = r.summary;
+  ASSERT_EQ(s.status, "diverged");
+  EXPECT_EQ(s.diverged_reason.rfind("runaway: the error ‖r − r_d‖ reached ", 0), 0u) << s.diverged_reason;
+  EXPECT_EQ(s.metric("diverged_limit"), kRunawayError);
+  EXPECT_GT(s.metric("diverged_value"), kRunawayError);
+  EXPECT_LT(s.metric("completed_s"), sc.duration);
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_GT(r.trace.back().err, kRunawayError);  // the row that ran away is kept
+  for (const auto& row : r.trace) EXPECT_LE(row.t < 0 ? 0.0 : row.err, r.trace.back().err);
+}
+
 TEST(Divergence, ARunThatDoesNotDivergeHasNoReasonAndNullFields) {
   const Scenario sc = paper_with("fine", "duration: 0.05\n");
   const Summary s = run_one(sc, "dls").summary;
@@ -115,6 +146,11 @@ TEST(Divergence, EveryCauseIsDescribedInOneLine) {
   EXPECT_EQ(text(C::joint_position, 3, -3, -2.0944),
             "joint 4 at -3 rad at t = 1.5 s, beyond its lower limit -2.094 rad by more than 0.05 rad");
   EXPECT_EQ(text(C::joint_position, 0, NAN, NAN), "joint 1 at nan rad at t = 1.5 s: the simulated state is not finite");
+  EXPECT_EQ(text(C::runaway_error, -1, 0.84, 0.5),
+            "runaway: the error ‖r − r_d‖ reached 0.84 m at t = 1.5 s, beyond 0.5 m (the larger of 0.5 m and twice "
+            "the error at the start)");
+  EXPECT_EQ(text(C::runaway_speed, 2, 12000, 1e4),
+            "runaway: joint 3 moved at 1.2e+04 times its velocity limit at t = 1.5 s, beyond 1e+04 times");
 }
 
 TEST(Divergence, JointExcursionFindsTheFirstJointBeyondItsLimitByTheMargin) {

@@ -70,6 +70,18 @@ TEST(ReachScenario, RunsFromInsideToFiveCentimetresBeyondTheReach) {
   }
 }
 
+// A run of a solver that ignores ξ± may lose the path near a singularity: it then ends as
+// diverged by the runaway rule (metrics.hpp: the error beyond 0.5 m or the joint speed beyond
+// 10⁴ × the limit), its trace finite up to there. Returns true for such a run (nothing more to
+// check); any other divergence, or one of a solver that honours ξ±, fails.
+bool ran_away(const RunResult& r, const std::string& solver) {
+  if (r.summary.status != "diverged") return false;
+  EXPECT_FALSE(solver_entry(solver).takes_bounds) << r.summary.diverged_reason;
+  EXPECT_EQ(r.summary.diverged_reason.rfind("runaway: ", 0), 0u) << r.summary.diverged_reason;
+  for (const auto& row : r.trace) EXPECT_TRUE(row.q.allFinite() && row.dq.allFinite()) << row.t;
+  return true;
+}
+
 // elbow.yaml: the same ray, to just inside the reach: reachable throughout, through the
 // stretched elbow; every solver without NaN, the bounded ones within their limits.
 TEST(ElbowScenario, StaysJustInsideTheReachAndEverySolverRuns) {
@@ -85,7 +97,7 @@ TEST(ElbowScenario, StaysJustInsideTheReachAndEverySolverRuns) {
     for (const auto& name : sc.solvers) {
       SCOPED_TRACE(name);
       const RunResult r = run_kinematic(sc, *model, name);
-      EXPECT_NE(r.summary.status, "diverged") << r.summary.diverged_reason;
+      if (ran_away(r, name)) continue;
       for (const auto& row : r.trace) ASSERT_TRUE(row.q.allFinite() && row.dq.allFinite()) << row.t;
       EXPECT_EQ(r.summary.metric("time_unreachable_s"), 0);
       if (solver_entry(name).takes_bounds) {
@@ -98,7 +110,7 @@ TEST(ElbowScenario, StaysJustInsideTheReachAndEverySolverRuns) {
 
 class EverySolverOnReach : public ::testing::TestWithParam<std::string> {};
 
-// No NaN and no divergence for any solver; the bounded ones stay within ξ± (no position or
+// No NaN and no divergence but a runaway of an unbounded solver (ran_away); the bounded ones stay within ξ± (no position or
 // velocity limit crossed); the target leaves the reach by 5 cm, and no solver can be closer to
 // it than that: Δr outside the reach ≥ how far beyond the reach r_d is, row by row.
 TEST_P(EverySolverOnReach, NoNanBoundsHeldErrorAtLeastTheOvershoot) {
@@ -108,7 +120,7 @@ TEST_P(EverySolverOnReach, NoNanBoundsHeldErrorAtLeastTheOvershoot) {
   for (const auto& name : sc.solvers) {
     SCOPED_TRACE(name);
     const RunResult r = run_kinematic(sc, *model, name);
-    EXPECT_NE(r.summary.status, "diverged") << r.summary.diverged_reason;
+    if (ran_away(r, name)) continue;
     ASSERT_EQ(r.summary.metric("completed_s"), sc.duration);
     double beyond_sum = 0, error_sum = 0;
     long long outside = 0;
@@ -221,7 +233,7 @@ TEST(WristScenario, PoseTaskTracksTheOrientationPath) {
 
 class EverySolverOnWrist : public ::testing::TestWithParam<std::string> {};
 
-// Through the wrist alignment: no NaN and no divergence for any solver, the bounded ones within
+// Through the wrist alignment: no NaN and no divergence but a runaway (ran_away), the bounded ones within
 // ξ± (no position or velocity limit crossed); the unbounded ones are whatever they do. The first
 // half period only (out to the far end, through the first crossing), to keep the test short.
 TEST_P(EverySolverOnWrist, NoNanBoundedSolversStayWithinTheirBounds) {
@@ -231,7 +243,7 @@ TEST_P(EverySolverOnWrist, NoNanBoundedSolversStayWithinTheirBounds) {
   for (const auto& name : sc.solvers) {
     SCOPED_TRACE(name);
     const RunResult r = run_kinematic(sc, *model, name);
-    EXPECT_NE(r.summary.status, "diverged") << r.summary.diverged_reason;
+    if (ran_away(r, name)) continue;
     ASSERT_EQ(r.summary.metric("completed_s"), sc.duration);
     for (const auto& row : r.trace)
       ASSERT_TRUE(row.q.allFinite() && row.dq.allFinite() && std::isfinite(row.err_rot)) << row.t;

@@ -99,7 +99,7 @@ class RunRecorder {
     s.servo = servo;
     metrics_.add(s);
     if (rows_ == 1) runaway_error_ = std::max(kRunawayError, 2 * row.err);
-    return !(kRunawayChecked && ran_away(t, row.err, qdot));
+    return !ran_away(t, row.err, qdot);
   }
 
   // The simulated state after the step at t left the joint limits (dynamic mode, `d` from

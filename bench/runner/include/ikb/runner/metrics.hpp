@@ -35,9 +35,6 @@ struct ServoSample {
 // max(kRunawayError, 2 × its error at the first row), or when some |θ̇ᵢ| exceeds kRunawaySpeedRatio
 // times joint i's velocity limit: no tracking solver comes near either (pinv, unbounded, peaks at
 // a few thousand times the limit at a singularity).
-// Off for now: the singular-path tests expect every solver to finish the elbow path, where
-// kdl-pinv runs 0.84 m off on the UR5e; switching it on needs those tests and the report revised.
-inline constexpr bool kRunawayChecked = false;
 inline constexpr double kRunawayError = 0.5;          // m
 inline constexpr double kRunawaySpeedRatio = 1e4;  // |θ̇ᵢ| / θ̇maxᵢ
 
