@@ -11,7 +11,7 @@ namespace ikb::cli {
 struct BenchCliOptions {
   std::string robot, ee_link, base_link, out;
   std::vector<std::string> solvers;
-  int postures = 8, samples = 4000, pose_samples = 1000;
+  int postures = 8, samples = 20000, pose_samples = 1000;
   unsigned jobs = 0;
   std::string shard = "0/1";
   bool fresh = false, no_figures = false;

@@ -1,5 +1,7 @@
 // Fitting a standard path into the dexterous region (placement.hpp, step 3).
 #include <algorithm>
+#include <cstdint>
+#include <unordered_map>
 #include <cmath>
 #include <numbers>
 
@@ -13,10 +15,41 @@ constexpr int kPathSamples = 120;   // points of a path tested
 constexpr int kCandidates = 48;     // center candidates (the deepest region points)
 constexpr double kScales[] = {1.0, 0.8, 0.64, 0.512, 0.41, 0.328, 0.262, 0.21};
 
+// The dexterous samples hashed into cubic cells, for the distance to the nearest one.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Eigen::Vector3d>& points, double cell) : cell_(cell) {
+    for (const auto& p : points) cells_[key(index(p))].push_back(p);
+  }
+  // The distance from p to the nearest sample, or `limit` if none is nearer than that.
+  double nearest(const Eigen::Vector3d& p, double limit) const {
+    const Eigen::Vector3i c = index(p);
+    const int reach = static_cast<int>(std::ceil(limit / cell_));
+    double best = limit * limit;
+    for (int i = -reach; i <= reach; ++i)
+      for (int j = -reach; j <= reach; ++j)
+        for (int k = -reach; k <= reach; ++k) {
+          const auto it = cells_.find(key(c + Eigen::Vector3i(i, j, k)));
+          if (it == cells_.end()) continue;
+          for (const auto& q : it->second) best = std::min(best, (q - p).squaredNorm());
+        }
+    return std::sqrt(best);
+  }
+
+ private:
+  Eigen::Vector3i index(const Eigen::Vector3d& p) const { return (p / cell_).array().floor().cast<int>(); }
+  static std::int64_t key(const Eigen::Vector3i& c) {
+    return (static_cast<std::int64_t>(c.x() & 0x1fffff) << 42) | (static_cast<std::int64_t>(c.y() & 0x1fffff) << 21) |
+           static_cast<std::int64_t>(c.z() & 0x1fffff);
+  }
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> cells_;
+};
+
 // How far p is inside the region, m (< 0: outside): the smallest slack of the rules of step 3.
 struct Slack {
   const ArmReach& reach;
-  const std::vector<Eigen::Vector3d>& points;  // dexterous samples (≤ 1500)
+  const PointGrid& grid;  // the dexterous samples
   double R;
 
   double shell(const Eigen::Vector3d& p) const {
@@ -24,9 +57,8 @@ struct Slack {
     return std::min({(R - 0.15 * R) - d, d - 0.3 * R, reach.radial(p).norm() - 0.15 * R, p.z() - kFloor});
   }
   double operator()(const Eigen::Vector3d& p) const {
-    double nearest = INFINITY;
-    for (const auto& q : points) nearest = std::min(nearest, (q - p).squaredNorm());
-    return std::min(shell(p), 0.12 * R - std::sqrt(nearest));
+    const double near = 0.12 * R;
+    return std::min(shell(p), near - grid.nearest(p, 2 * near));
   }
 };
 
@@ -55,33 +87,38 @@ Eigen::Vector3d on_ray(const ArmReach& reach, const Eigen::Vector3d& from, doubl
 
 }  // namespace
 
-void fit_path(PlacedPath& path, const ArmReach& reach, const DexterousRegion& region) {
+void fit_path(PlacedPath& path, const ArmReach& reach, const DexterousRegion& region, const Eigen::Vector3d& anchor) {
   if (!reach.valid() || region.points.empty()) {
     path.note = "no reach or no dexterous region: nothing to place it in";
     path.margin = -INFINITY;
     return;
   }
-  std::vector<Eigen::Vector3d> points;  // at most 1500, evenly taken
-  const std::size_t stride = std::max<std::size_t>(1, region.points.size() / 1500);
-  for (std::size_t i = 0; i < region.points.size(); i += stride) points.push_back(region.points[i]);
-  const Slack slack{reach, points, reach.radius};
+  const PointGrid grid(region.points, 0.06 * reach.radius);
+  const Slack slack{reach, grid, reach.radius};
   // the candidates: the region's points deepest inside the shell
   std::vector<std::pair<double, Eigen::Vector3d>> deep;
-  for (const auto& p : points) deep.emplace_back(slack.shell(p), p);
+  for (const auto& p : region.points) deep.emplace_back(slack.shell(p), p);
   std::sort(deep.begin(), deep.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   if (deep.size() > kCandidates) deep.resize(kCandidates);
-  const Eigen::Vector3d deepest = deep.front().second;
+  const Eigen::Vector3d from = anchor.allFinite() ? anchor : deep.front().second;
 
   const TrajectoryEntry& entry = *find_trajectory(path.type);
   if (path.family != PathFamily::tracking) {
-    // stretch: from the deepest point along the ray from the shoulder's arc, to 5 cm beyond the
-    // reach (reach) or 0.1 mm inside it (elbow); wrist: the flange held at the deepest point
-    const Eigen::Vector3d to = path.name == "reach"   ? on_ray(reach, deepest, 0.05)
-                               : path.name == "elbow" ? on_ray(reach, deepest, -1e-4)
-                                                      : deepest;
-    path.params.set_values("from", {deepest.x(), deepest.y(), deepest.z()});
+    // stretch: from the anchor along the ray from the shoulder's arc, to 5 cm beyond the reach
+    // (reach) or 0.1 mm inside it (elbow); wrist: the flange held at the anchor
+    const Eigen::Vector3d to = path.name == "reach"   ? on_ray(reach, from, 0.05)
+                               : path.name == "elbow" ? on_ray(reach, from, -1e-4)
+                                                      : from;
+    path.params.set_values("from", {from.x(), from.y(), from.z()});
     path.params.set_values("to", {to.x(), to.y(), to.z()});
-    path.margin = slack.shell(deepest);
+    path.margin = slack.shell(from);
+    return;
+  }
+  // the standard placement (the type's own keys: in front of the robot, +y) stays if it fits
+  const double standard = path_slack(*make_trajectory(entry, path.params), path.duration, slack);
+  if (standard >= 0) {
+    path.margin = standard;
+    path.scale = 1;
     return;
   }
   double best = -INFINITY;

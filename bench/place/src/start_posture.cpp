@@ -30,24 +30,37 @@ void inner_limits(const JointLimits& lim, JointVec& lo, JointVec& hi) {
     }
 }
 
-// Damped least squares on the position from q, clamped to [lo, hi]; the final distance, m.
+// Damped least squares on the position from q, clamped to [lo, hi], with a null-space pull (gain
+// `pull` per iteration) of
+// the joints towards `mid` (redundant arms settle away from their limits); the final distance, m.
 double reach_point(RobotData& data, int site, const Eigen::Vector3d& target, const JointVec& lo,
-                   const JointVec& hi, JointVec& q) {
+                   const JointVec& hi, const JointVec& mid, double pull, JointVec& q) {
   PositionJacobian J(3, q.size());
   double err = INFINITY;
-  for (int it = 0; it < 300; ++it) {
+  constexpr int kCentred = 300, kIterations = 450;  // the pull for the first 300, then the point alone
+  for (int it = 0; it < kIterations; ++it) {
     data.set_positions(q);
     const Eigen::Vector3d e = target - data.site_position(site);
     err = e.norm();
-    if (err < 1e-7) break;
+    if (err < 1e-7 && it >= kCentred) break;
     data.site_jacobian(site, J);
     const Eigen::Matrix3d A = J * J.transpose() + 1e-4 * Eigen::Matrix3d::Identity();
-    JointVec dq = J.transpose() * A.ldlt().solve(e);
+    const JointVec centre = it < kCentred ? JointVec(pull * (mid - q)) : JointVec(JointVec::Zero(q.size()));
+    JointVec dq = J.transpose() * A.ldlt().solve(e - J * centre) + centre;
     const double n = dq.norm();
     if (n > 0.3) dq *= 0.3 / n;
     q = (q + dq).cwiseMax(lo).cwiseMin(hi);
   }
   return err;
+}
+
+// The smallest distance of a joint to its limits, as a fraction of its range (0.5 without limits).
+double limit_margin(const JointVec& q, const JointLimits& lim) {
+  double m = 0.5;
+  for (int j = 0; j < q.size(); ++j)
+    if (std::isfinite(lim.lower(j)) && std::isfinite(lim.upper(j)))
+      m = std::min(m, std::min(q(j) - lim.lower(j), lim.upper(j) - q(j)) / (lim.upper(j) - lim.lower(j)));
+  return m;
 }
 
 double sigma_min(const PositionJacobian& J) {
@@ -68,21 +81,32 @@ void find_postures(PlacedPath& path, const RobotModel& model, int site, const Pl
   inner_limits(model.limits(), lo, hi);
   PositionJacobian J(3, model.dof());
   std::uint64_t rng = o.seed ^ 0x9e3779b97f4a7c15ULL;
+  const JointVec mid = mid_range(model.limits().lower, model.limits().upper);
+  // every solution of `attempts` descents, then the ones farthest from their limits, distinct
+  struct Solution {
+    JointVec q;
+    double margin;
+  };
+  std::vector<Solution> found;
   const int attempts = 30 * o.postures;
-  for (int a = 0; a < attempts && static_cast<int>(path.postures.size()) < o.postures; ++a) {
-    JointVec q = a == 0 ? mid_range(model.limits().lower, model.limits().upper) : JointVec();
+  for (int a = 0; a < attempts; ++a) {
+    JointVec q = mid;
     if (a > 0) random_posture(model.limits().lower, model.limits().upper, rng, q);
     q = q.cwiseMax(lo).cwiseMin(hi);
-    if (reach_point(data, site, target, lo, hi, q) > 1e-5) continue;
+    if (reach_point(data, site, target, lo, hi, mid, a == 0 ? 0.1 : 0.02, q) > 1e-5) continue;
     data.set_positions(q);
     data.site_jacobian(site, J);
     if (sigma_min(J) < kMinSigma) continue;
-    const bool distinct = std::all_of(path.postures.begin(), path.postures.end(), [&](const JointVec& p) {
-      return (p - q).cwiseAbs().maxCoeff() > kDistinct;
-    });
-    if (!distinct) continue;
     for (int j = 0; j < q.size(); ++j) q(j) = std::round(q(j) * 1e6) / 1e6;  // as written in YAML
-    path.postures.push_back(q);
+    found.push_back({q, limit_margin(q, model.limits())});
+  }
+  std::stable_sort(found.begin(), found.end(), [](const Solution& x, const Solution& y) { return x.margin > y.margin; });
+  for (const Solution& s : found) {
+    if (static_cast<int>(path.postures.size()) == o.postures) break;
+    const bool distinct = std::all_of(path.postures.begin(), path.postures.end(), [&](const JointVec& p) {
+      return (p - s.q).cwiseAbs().maxCoeff() > kDistinct;
+    });
+    if (distinct) path.postures.push_back(s.q);
   }
   if (static_cast<int>(path.postures.size()) < o.postures)
     path.note += std::string(path.note.empty() ? "" : "; ") + std::to_string(path.postures.size()) + " of " +

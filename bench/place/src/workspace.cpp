@@ -7,6 +7,7 @@
 #include "ikb/sim/robot_data.hpp"
 #include "ikb/sim/robot_model.hpp"
 #include "ikb/solvers/position_solver.hpp"
+#include "ikb/trajectories/trajectory.hpp"
 
 namespace ikb {
 
@@ -76,8 +77,11 @@ Placement place_robot(const RobotModel& model, const std::string& site, const Pl
   const int id = model.site_id(site);
   out.region = place_detail::sample_region(model, id, options);
   out.paths = standard_paths();
+  Eigen::Vector3d anchor = Eigen::Vector3d::Constant(NAN);  // the first tracking path's r_d(0)
   for (PlacedPath& path : out.paths) {
-    place_detail::fit_path(path, out.reach, out.region);
+    place_detail::fit_path(path, out.reach, out.region, anchor);
+    if (path.family == PathFamily::tracking && !anchor.allFinite())
+      anchor = make_trajectory(*find_trajectory(path.type), path.params)->position(0);
     if (!std::isfinite(path.margin)) continue;  // nothing to place it in
     if (path.family == PathFamily::wrist) place_detail::design_wrist(path, model, id, options);
     else place_detail::find_postures(path, model, id, options);

@@ -98,7 +98,9 @@ std::string bench_markdown(const BenchPlan& plan, const std::vector<FamilyRankin
     out += "A case succeeds when it completes without diverging" +
            std::string(pose ? "" : ", leaves no position or velocity limit") + " and its `" + rule.error_metric +
            "` is " + (pose ? "≥ " : "≤ ") + number_text(rule.tolerance) + " (" + rule.why + "). Ranked by success "
-           "rate, then the median of that metric, then the solve time.\n\n";
+           "rate, then the median of that metric to " + number_text(pose ? 100 * rule.resolution : 1e3 * rule.resolution) +
+           (pose ? " %" : rule.error_metric.find("rad") != std::string::npos ? " mrad" : " mm") +
+           " (closer medians are a tie), then the solve time.\n\n";
     const char* unit = pose ? "[%]" : rule.error_metric.find("rad") != std::string::npos ? "[mrad]" : "[mm]";
     const double scale = pose ? 100 : 1e3;
     out += std::string("| rank | solver | success | median ") + unit + " | p10–p90 " + unit + " | worst " + unit +

@@ -92,15 +92,15 @@ const std::vector<FamilyRule>& family_rules() {
   static const std::vector<FamilyRule> rules{
       {"tracking", "max_error_m", 0.02,
        "2 cm at worst after the approach: 5 % of the 0.3-0.4 m paths; the paper's QP network peaks at 18.6 mm "
-       "on its figure-eight"},
+       "on its figure-eight", 1e-4},
       {"stretch", "mean_error_reachable_m", 0.02,
        "2 cm on average while the target is reachable: the error beyond the reach is the geometry's, not the "
-       "solver's"},
+       "solver's", 1e-4},
       {"wrist", "max_rotation_error_rad", 0.05,
-       "0.05 rad (2.9 deg) at worst: the flange's orientation is the task, through the wrist's alignment"},
+       "0.05 rad (2.9 deg) at worst: the flange's orientation is the task, through the wrist's alignment", 1e-4},
       {"pose_reaching", "solve_rate", 0.99,
        "a solver reaches at least 99 % of the targets within 5 ms each (TRAC-IK's protocol: KDL reaches "
-       "about 70 % on 7-joint arms)"},
+       "about 70 % on 7-joint arms)", 1e-3},
   };
   return rules;
 }
@@ -167,14 +167,19 @@ std::vector<FamilyRanking> score_bench(const std::vector<BenchResult>& results) 
       s.solve_ns_sgm = timed ? std::exp(log_sum / timed) - kTimeShift : NAN;
       fam.scores.push_back(s);
     }
-    // rank: success rate, then the median error (the larger solve rate for pose reaching), then time
+    // rank: success rate, then the median error to the family's resolution (the larger solve rate
+    // for pose reaching), then the solve time; missing values last
     const bool higher_better = rule.family == "pose_reaching";
+    const auto error_key = [&](const SolverScore& x) -> double {
+      if (std::isnan(x.median_error)) return INFINITY;
+      const double k = std::round(x.median_error / rule.resolution);
+      return higher_better ? -k : k;
+    };
+    const auto time_key = [](const SolverScore& x) -> double { return std::isnan(x.solve_ns_sgm) ? INFINITY : x.solve_ns_sgm; };
     std::stable_sort(fam.scores.begin(), fam.scores.end(), [&](const SolverScore& a, const SolverScore& b) {
       if (a.success_rate != b.success_rate) return a.success_rate > b.success_rate;
-      const double ea = std::isnan(a.median_error) ? (higher_better ? -INFINITY : INFINITY) : a.median_error;
-      const double eb = std::isnan(b.median_error) ? (higher_better ? -INFINITY : INFINITY) : b.median_error;
-      if (ea != eb) return higher_better ? ea > eb : ea < eb;
-      return a.solve_ns_sgm < b.solve_ns_sgm;
+      if (error_key(a) != error_key(b)) return error_key(a) < error_key(b);
+      return time_key(a) < time_key(b);
     });
     for (std::size_t i = 0; i < fam.scores.size(); ++i) fam.scores[i].rank = static_cast<int>(i + 1);
     if (!fam.scores.empty()) {
@@ -192,10 +197,15 @@ std::vector<FamilyRanking> score_bench(const std::vector<BenchResult>& results) 
                         " cases (" + pct(a.success_rate) + ")";
       if (fam.scores.size() > 1) {
         const SolverScore& b = fam.scores[1];
+        const auto ns = [](double v) { return number_text(std::round(v)) + " ns"; };
         why += b.success_rate < a.success_rate
                    ? ", more than any other (next: " + b.solver + ", " + pct(b.success_rate) + ")"
-                   : ", as many as " + b.solver + ", with the " + (higher_better ? "higher median solve rate" : "smaller median error") +
-                         " (" + shown(a.median_error) + " against " + shown(b.median_error) + ")";
+               : error_key(a) != error_key(b)
+                   ? ", as many as " + b.solver + ", with the " +
+                         (higher_better ? "higher median solve rate" : "smaller median error") + " (" +
+                         shown(a.median_error) + " against " + shown(b.median_error) + ")"
+                   : ", as many as " + b.solver + ", with the same median error (" + shown(a.median_error) +
+                         ") and the shorter solve time (" + ns(a.solve_ns_sgm) + " against " + ns(b.solve_ns_sgm) + ")";
       }
       if (a.succeeded == 0) why = "no solver succeeds in any case of this family; " + a.solver + " comes closest";
       fam.pick = why;

@@ -8,9 +8,12 @@
 //   3. For each standard path (standard_paths()): the center, scale and rotation (the trajectory
 //      keys of every type) that put it inside the region with margin: every sampled point p of the
 //      placed path within R − 0.15 R of the shoulder's arc, ≥ 0.3 R from it, ≥ 0.15 R from joint 1's
-//      axis, ≥ kFloor above z = 0 and within 0.12 R of a dexterous sample. The largest scale of
-//      1, 0.8, 0.64, ... , 0.21 for which a candidate center fits, then the center with the largest
-//      margin; the path turned about z to face away from joint 1's axis.
+//      axis, ≥ kFloor above z = 0 and within 0.12 R of a dexterous sample. A path that fits where
+//      its own keys put it (in front of the robot, as the paper's figure-eight) stays there; else
+//      the largest scale of 1, 0.8, 0.64, ... , 0.21 for which a candidate center fits, then the
+//      center with the largest margin, the path turned about z to face away from joint 1's axis.
+//      The stretch paths run radially from the shoulder's arc through the figure-eight's r_d(0);
+//      the wrist path holds the flange there.
 //   4. Start postures: by damped least squares from the mid-range posture and from seeded random
 //      ones, to a point kStartOffset from r_d(0) towards the shoulder, well inside the limits and
 //      away from singularities, pairwise distinct.
@@ -31,7 +34,7 @@ inline constexpr double kFloor = 0.1;         // m above z = 0
 inline constexpr double kStartOffset = 0.0424;  // m from r_d(0): the paper scenario's start offset
 
 struct PlaceOptions {
-  int samples = 4000;       // postures sampled for the dexterous region
+  int samples = 20000;      // postures sampled for the dexterous region
   int postures = 8;         // start postures per path
   std::uint64_t seed = 1;
 };
@@ -92,8 +95,10 @@ std::string placement_summary(const Placement& p);
 
 namespace place_detail {
 DexterousRegion sample_region(const RobotModel& model, int site, const PlaceOptions& o);
-// Fits `path` into the region (sets params' placement, scale, margin, note).
-void fit_path(PlacedPath& path, const ArmReach& reach, const DexterousRegion& region);
+// Fits `path` into the region (sets params' placement, scale, margin, note). A stretch or wrist
+// path starts at `anchor` (the first tracking path's r_d(0); NaN: the region point deepest in
+// the shell).
+void fit_path(PlacedPath& path, const ArmReach& reach, const DexterousRegion& region, const Eigen::Vector3d& anchor);
 // Start postures for `path` (placed), up to options.postures.
 void find_postures(PlacedPath& path, const RobotModel& model, int site, const PlaceOptions& o);
 // The wrist path of each start posture (family wrist).

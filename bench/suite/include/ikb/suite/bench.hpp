@@ -51,6 +51,7 @@ struct FamilyRule {
   std::string error_metric;  // the error judged, and its tolerance
   double tolerance = 0;
   std::string why;           // the tolerance's reason, one line
+  double resolution = 0;     // medians that agree to this are a tie (the solve time decides)
 };
 const std::vector<FamilyRule>& family_rules();
 bool case_succeeds(const BenchResult& r, std::string* why = nullptr);
