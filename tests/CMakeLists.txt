@@ -97,6 +97,8 @@ set_tests_properties(faults.output_folders PROPERTIES LABELS faults TIMEOUT 600)
 # single-process sweep.csv. Skipped (77) without slurm-wlm/munge or root.
 add_test(NAME slurm.sweep_array COMMAND bash ${IKB_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh $<TARGET_FILE:ikbench>)
 set_tests_properties(slurm.sweep_array PROPERTIES LABELS slurm TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME slurm.bench_array COMMAND bash ${IKB_SOURCE_DIR}/tests/slurm/slurm_bench_test.sh $<TARGET_FILE:ikbench>)
+set_tests_properties(slurm.bench_array PROPERTIES LABELS slurm TIMEOUT 240 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
 # Plug-ins: the broken one against check-solver, the refused ones against the loader.
 add_subdirectory(plugins)

@@ -19,6 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A YAML double-quoted scalar (a path may hold spaces, quotes, colons or a leading '#').
+std::string yaml_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
 struct RobotSource {
   std::string label;     // the built-in's name or the URDF's stem
   std::string fragment;  // YAML of the robot's scenario keys, for DIR/scenarios/robot.yaml
@@ -37,7 +44,7 @@ RobotSource resolve_robot(const BenchCliOptions& o, const fs::path& scenarios) {
   if (o.robot.find('/') == std::string::npos && fs::is_regular_file(builtin, ec)) {
     if (!o.ee_link.empty() || !o.base_link.empty())
       throw InputError("--ee-link/--base-link: for a URDF; " + o.robot + " is a built-in robot (models/" + o.robot + "/)");
-    return {o.robot, "extends: " + rel(builtin) + "\n"};
+    return {o.robot, "extends: " + yaml_quoted(rel(builtin)) + "\n"};
   }
   const fs::path urdf(o.robot);
   if (urdf.extension() != ".urdf" || !fs::is_regular_file(urdf, ec)) {
@@ -47,8 +54,8 @@ RobotSource resolve_robot(const BenchCliOptions& o, const fs::path& scenarios) {
     throw InputError("ROBOT '" + o.robot + "': neither a built-in robot (" + names + ") nor a .urdf file");
   }
   if (o.ee_link.empty()) throw InputError("--ee-link: required with a URDF (the link whose frame is the flange)");
-  std::string f = "robot: " + rel(urdf) + "\nee_link: " + o.ee_link + "\n";
-  if (!o.base_link.empty()) f += "base_link: " + o.base_link + "\n";
+  std::string f = "robot: " + yaml_quoted(rel(urdf)) + "\nee_link: " + yaml_quoted(o.ee_link) + "\n";
+  if (!o.base_link.empty()) f += "base_link: " + yaml_quoted(o.base_link) + "\n";
   f += "H: identity   # eq. 5 with H = I: the URDF's arm has no weights of its own\n";
   return {urdf.stem().string(), f};
 }
@@ -70,9 +77,44 @@ int place_command(const BenchCliOptions& o) {
   return 0;
 }
 
+// The bench's own arguments (robot, links, solvers, sizes) for the Slurm tasks, paths absolute.
+std::string bench_args(const BenchCliOptions& o) {
+  const fs::path robot(o.robot);
+  std::string a = "bench " + shell_quoted(robot.extension() == ".urdf" ? fs::absolute(robot).lexically_normal().string() : o.robot);
+  if (!o.ee_link.empty()) a += " --ee-link " + shell_quoted(o.ee_link);
+  if (!o.base_link.empty()) a += " --base-link " + shell_quoted(o.base_link);
+  for (const auto& s : o.solvers) a += " --solver " + shell_quoted(s);
+  return a + " --postures " + std::to_string(o.postures) + " --samples " + std::to_string(o.samples) +
+         " --pose-samples " + std::to_string(o.pose_samples);
+}
+
+// Task I: `bench ROBOT --shard I/N --out DIR/shards/I --no-figures`; then `merge` of the shards'
+// sweep folders into DIR/sweep and `bench ROBOT --out DIR`, which finds every case done and scores.
+int slurm_bench(const BenchCliOptions& o, const fs::path& dir, std::size_t cases) {
+  SlurmPlan plan;
+  plan.name = "bench";
+  plan.dir = fs::absolute(dir).lexically_normal();
+  plan.cases = cases;
+  plan.jobs = o.jobs;
+  plan.plugins = o.plugins;
+  const std::string args = bench_args(o);
+  plan.task = [args](const std::string& shard, const std::string& jobs, const std::string& out) {
+    return args + " --shard " + shard + " --jobs " + jobs + " --no-figures --out " + out;
+  };
+  plan.final = [args, root = plan.dir, figures = !o.no_figures](std::size_t, const std::vector<std::string>& shards) {
+    std::string merge = "merge";
+    for (const auto& s : shards) merge += " " + shell_quoted((fs::path(s) / "sweep").string());
+    return std::vector<std::string>{merge + " --out " + shell_quoted((root / "sweep").string()),
+                                    args + (figures ? "" : " --no-figures") + " --out " + shell_quoted(root.string())};
+  };
+  return write_slurm_jobs(plan, o.slurm);
+}
+
 int bench_command(const BenchCliOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const Shard shard = parse_shard(o.shard);
+  if (o.slurm.slurm && !shard.whole()) throw InputError("--slurm: runs every shard itself; leave out --shard");
+  check_slurm_options(o.slurm);
   fs::path dir = o.out;
   if (dir.empty()) {
     const fs::path urdf(o.robot);
@@ -93,6 +135,7 @@ int bench_command(const BenchCliOptions& o) {
   }
   const BenchPlan plan = plan_bench(src.label, src.fragment, dir, place_options(o), solvers, position, o.pose_samples);
   std::fputs(placement_summary(plan.placement).c_str(), stdout);
+  if (o.slurm.slurm) return slurm_bench(o, dir, plan.sweep.cases.size());
   SweepRunOptions ro;
   ro.jobs = o.jobs;
   ro.shard = shard;
@@ -157,10 +200,12 @@ BenchCommands add_bench_commands(CLI::App& app) {
   c.bench->add_option("--shard", b.shard, "Run only shard I of N of the cases (I/N), into DIR/sweep/cases");
   c.bench->add_flag("--fresh", b.fresh, "Start over: remove the case files of an earlier run first");
   c.bench->add_flag("--no-figures", b.no_figures, "Write bench.json and bench.md only (no figures/, bench.html)");
+  add_slurm_options(*c.bench, b.slurm, "bench's cases");
   return c;
 }
 
-int run_bench_commands(const BenchCommands& c) {
+int run_bench_commands(const BenchCommands& c, const std::vector<std::string>& plugins) {
+  c.bench_options->plugins = plugins;
   if (*c.place) return place_command(*c.place_options);
   if (*c.bench) return bench_command(*c.bench_options);
   return -1;

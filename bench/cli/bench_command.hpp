@@ -3,6 +3,8 @@
 // ROBOT is a built-in robot (a folder models/<name>/ with robot.yaml) or a URDF file.
 #include <CLI/CLI.hpp>
 
+#include "slurm_script.hpp"
+
 #include <memory>
 #include <string>
 
@@ -15,6 +17,8 @@ struct BenchCliOptions {
   unsigned jobs = 0;
   std::string shard = "0/1";
   bool fresh = false, no_figures = false;
+  SlurmOptions slurm;
+  std::vector<std::string> plugins;  // --plugin PATH of the command, passed on to the Slurm tasks
 };
 
 struct BenchCommands {
@@ -26,6 +30,6 @@ struct BenchCommands {
 
 BenchCommands add_bench_commands(CLI::App& app);
 // The exit status of the command given, or -1 if it was neither place nor bench.
-int run_bench_commands(const BenchCommands& commands);
+int run_bench_commands(const BenchCommands& commands, const std::vector<std::string>& plugins);
 
 }  // namespace ikb::cli

@@ -246,7 +246,7 @@ int main(int argc, char** argv) {
     if (*list_cmd) return list_command(list_params, list_trajectories, list_position);
     if (*schema_cmd) return std::fputs(ikb::metrics_schema_json().c_str(), stdout) < 0 ? 1 : 0;
     if (const int code = ikb::cli::run_sweep_commands(sweeps, plugins); code >= 0) return code;
-    if (const int code = ikb::cli::run_bench_commands(benches); code >= 0) return code;
+    if (const int code = ikb::cli::run_bench_commands(benches, plugins); code >= 0) return code;
     if (*render_cmd) return render_command(render);
     if (*report_cmd) return ikb::cli::report_command(report);
     if (*check_cmd) return ikb::cli::check_solver_command(check);

@@ -9,6 +9,7 @@
 #include "ikb/core/error.hpp"
 #include "ikb/runner/shard.hpp"
 #include "ikb/runner/sweep.hpp"
+#include "ikb/runner/sweep_dir.hpp"
 
 namespace ikb::cli {
 namespace {
@@ -23,13 +24,33 @@ void warn_failed(const SweepReport& r, const fs::path& out) {
                  r.wrote_tables ? (out / "failed.csv").c_str() : (out / "cases").c_str());
 }
 
+// Task I: `sweep FILE --shard I/N --out DIR/shards/I`; then `merge DIR/shards/* --out DIR`.
+int slurm_sweep(const SweepCliOptions& o, const Sweep& sweep) {
+  SlurmPlan plan;
+  plan.name = sweep.name;
+  plan.dir = fs::absolute(o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out)).lexically_normal();
+  { SweepDir checked(plan.dir, false); }  // DIR: a sweep folder (marker), not another writer's
+  plan.cases = sweep.cases.size();
+  plan.jobs = o.jobs;
+  plan.plugins = o.plugins;
+  const std::string file = shell_quoted(fs::absolute(o.file).lexically_normal().string());
+  plan.task = [file](const std::string& shard, const std::string& jobs, const std::string& out) {
+    return "sweep " + file + " --shard " + shard + " --jobs " + jobs + " --out " + out;
+  };
+  plan.final = [dir = plan.dir](std::size_t, const std::vector<std::string>& shards) {
+    std::string merge = "merge";
+    for (const auto& s : shards) merge += " " + shell_quoted(s);
+    return std::vector<std::string>{merge + " --out " + shell_quoted(dir.string())};
+  };
+  return write_slurm_jobs(plan, o.slurm);
+}
+
 int sweep_command(const SweepCliOptions& o) {
   const Shard shard = parse_shard(o.shard);
-  if (o.slurm && !shard.whole()) throw InputError("--slurm: runs every shard itself; leave out --shard");
-  if (!o.slurm && (o.submit || o.array_size || !o.partition.empty() || !o.time.empty()))
-    throw InputError("--submit, --array-size, --partition and --time go with --slurm");
+  if (o.slurm.slurm && !shard.whole()) throw InputError("--slurm: runs every shard itself; leave out --shard");
+  check_slurm_options(o.slurm);
   const Sweep sweep = load_sweep(o.file);
-  if (o.slurm) return slurm_command(o, sweep.name, sweep.cases.size());
+  if (o.slurm.slurm) return slurm_sweep(o, sweep);
   fs::path out = o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out);
   const auto start = std::chrono::steady_clock::now();
   SweepRunOptions ro;
@@ -79,14 +100,7 @@ SweepCommands add_sweep_commands(CLI::App& app) {
                       "cost); merge the shards' folders with `ikbench merge`");
   c.sweep->add_flag("--fresh", s.fresh, "Start over: remove the folder's case files first (default: resume)");
   c.sweep->add_flag("--retry-failed", s.retry_failed, "Run the cases that failed in an earlier run again");
-  c.sweep->add_flag("--slurm", s.slurm,
-                    "Write a Slurm job array (one task per shard) and a dependent merge job into DIR/slurm/ "
-                    "instead of running");
-  c.sweep->add_option("--array-size", s.array_size, "With --slurm: array tasks = shards (default: min(10, cases))")
-      ->check(CLI::Range(1u, 100000u));
-  c.sweep->add_option("--partition", s.partition, "With --slurm: sbatch --partition");
-  c.sweep->add_option("--time", s.time, "With --slurm: sbatch --time per array task (e.g. 1:00:00)");
-  c.sweep->add_flag("--submit", s.submit, "With --slurm: submit both jobs with sbatch and print their ids");
+  add_slurm_options(*c.sweep, s.slurm, "sweep");
 
   MergeCliOptions& m = *c.merge_options;
   c.merge = app.add_subcommand(

@@ -1,7 +1,9 @@
 #pragma once
-// `ikbench sweep` and `ikbench merge` (bench/cli/sweep_command.cpp), and the Slurm job array
-// `ikbench sweep --slurm` writes (slurm_script.cpp). main.cpp adds them and dispatches to them.
+// `ikbench sweep` and `ikbench merge` (bench/cli/sweep_command.cpp; `sweep --slurm` through
+// slurm_script.hpp). main.cpp adds them and dispatches to them.
 #include <CLI/CLI.hpp>
+
+#include "slurm_script.hpp"
 
 #include <memory>
 #include <string>
@@ -13,9 +15,7 @@ struct SweepCliOptions {
   std::string file, out, shard = "0/1";
   unsigned jobs = 0;
   bool fresh = false, retry_failed = false;
-  bool slurm = false, submit = false;
-  unsigned array_size = 0;  // 0: min(10, cases)
-  std::string partition, time;
+  SlurmOptions slurm;
   std::vector<std::string> plugins;  // --plugin PATH of the command, passed on to the Slurm tasks
 };
 
@@ -35,10 +35,5 @@ SweepCommands add_sweep_commands(CLI::App& app);
 // The exit status of the command given, or -1 if it was neither sweep nor merge. Throws
 // InputError for bad input.
 int run_sweep_commands(const SweepCommands& commands, const std::vector<std::string>& plugins);
-
-// Writes DIR/slurm/array.sbatch (one array task per shard) and DIR/slurm/merge.sbatch (the merge,
-// to be submitted with --dependency=afterok:<array job>); with `submit`, submits both with sbatch
-// and prints the job ids.
-int slurm_command(const SweepCliOptions& options, const std::string& sweep_name, std::size_t cases);
 
 }  // namespace ikb::cli
