@@ -5,6 +5,7 @@
 
 #include "cli_runner.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -264,24 +265,31 @@ TEST(Sweep, ShardSplitIsDeterministicAndBalanced) {
   for (const ikb::SolverEntry* e : ikb::solver_catalog()) EXPECT_GT(e->step_ns, 0.0) << e->name;
 }
 
-// The report's way of adding the plug-ins to a sweep: the added cases are their own runs (a
-// copied case id made them reuse the first solver's result: a plug-in row with qp-pdnn's numbers).
-TEST(Sweep, AddedSolverCasesRunTheAddedSolver) {
-  const fs::path dir = temp_dir("added");
-  ikb::Sweep sw = ikb::load_sweep(sweep_file(dir, "  trajectory.k: [0.2, 0.6]\n  solver: [qp-pdnn]\n").string());
-  ikb::add_solver_cases(sw, {"dls"});
-  ASSERT_EQ(sw.cases.size(), 4u);
-  const ikb::Sweep direct = ikb::load_sweep(sweep_file(dir, "  trajectory.k: [0.2, 0.6]\n  solver: [dls]\n").string());
-  const auto rows = ikb::run_sweep(sw, 1, false), want = ikb::run_sweep(direct, 1, false);
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_EQ(sw.cases[2 + i].solver, "dls");
-    EXPECT_EQ(sw.cases[2 + i].id, direct.cases[i].id);
-    EXPECT_NE(sw.cases[2 + i].id, sw.cases[i].id);
-    EXPECT_EQ(rows[2 + i].solver, "dls");
-    for (const char* key : {"mean_error_m", "max_error_m", "mean_kinetic_energy_true", "min_limit_margin_rad"})
-      EXPECT_EQ(rows[2 + i].metric(key), want[i].metric(key)) << key;  // not the wall-clock metrics
-    EXPECT_NE(rows[2 + i].metric("mean_error_m"), rows[i].metric("mean_error_m"));
-  }
+// `solver: [all]` is the catalog when the sweep is read: a solver added to the catalog (a plug-in,
+// or a new built-in) joins every every-solver sweep of the report, each case its own run.
+TEST(Sweep, AllSolversIncludesASolverAddedToTheCatalog) {
+  // the catalog keeps a pointer to the entry, as to a plug-in's: it outlives the test
+  static const ikb::SolverEntry probe = [] {
+    ikb::SolverEntry e = ikb::solver_entry("dls");
+    e.name = "probe-added-solver";
+    e.section = "dls";  // its parameters are dls's
+    return e;
+  }();
+  if (!ikb::find_solver(probe.name)) ikb::add_solver(probe);
+  const ikb::Sweep sw = ikb::load_sweep(IKB_SOURCE_DIR "/scenarios/report/solvers.yaml");
+  std::vector<std::string> solvers;
+  for (const auto& c : sw.cases)
+    if (std::find(solvers.begin(), solvers.end(), c.solver) == solvers.end()) solvers.push_back(c.solver);
+  ASSERT_EQ(solvers.size(), ikb::solver_catalog().size());
+  EXPECT_EQ(solvers.back(), "probe-added-solver");
+  const auto probe_case = std::find_if(sw.cases.begin(), sw.cases.end(), [](const ikb::SweepCase& c) {
+    return c.solver == "probe-added-solver";
+  });
+  const auto dls_case =
+      std::find_if(sw.cases.begin(), sw.cases.end(), [](const ikb::SweepCase& c) { return c.solver == "dls"; });
+  EXPECT_NE(probe_case->id, dls_case->id);  // its own case id: its own run, not dls's result
+  const ikb::Scenario reach = ikb::load_scenario(IKB_SOURCE_DIR "/scenarios/kuka_lwr/reach.yaml");
+  EXPECT_EQ(reach.solvers.back(), "probe-added-solver");  // a scenario's `solvers: [all]` too
 }
 
 TEST(Sweep, AFailingCaseIsRecordedAndRetriedOnlyOnRequest) {

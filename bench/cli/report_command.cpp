@@ -138,19 +138,6 @@ int run_script(const std::string& script, const fs::path& data, const fs::path& 
   return -1;
 }
 
-// The plug-ins' solvers join every sweep that runs every built-in solver (the all-solver sweep of
-// Figs. 10 and 13, the per-robot sweeps): each gets the cases of the sweep's first solver, under
-// its own name, checked like any case (a plug-in that cannot drive a robot is a failed case).
-void add_plugin_solvers(Sweep& sw) {
-  const auto& plugins = plugin_solver_names();
-  for (const SolverEntry* e : solver_catalog()) {
-    const bool builtin = std::find(plugins.begin(), plugins.end(), e->name) == plugins.end();
-    if (builtin && std::none_of(sw.cases.begin(), sw.cases.end(), [&](const SweepCase& c) { return c.solver == e->name; }))
-      return;  // not an every-solver sweep
-  }
-  add_solver_cases(sw, plugins);
-}
-
 }  // namespace
 
 int report_command(const ReportOptions& o) {
@@ -192,10 +179,7 @@ int report_command(const ReportOptions& o) {
   Scenario kin = load_scenario(f_kin), dyn = load_scenario(f_dyn), lim = load_scenario(f_lim),
            stiff = load_scenario(f_stiff);
   std::vector<Sweep> sweeps;
-  for (const auto& [name, file] : sweep_files) {
-    sweeps.push_back(load_sweep(file));
-    add_plugin_solvers(sweeps.back());
-  }
+  for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));  // `solver: [all]`: plug-ins too
   const std::vector<SingularRun> singular = load_singular_scenarios(scenarios);
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
   model.site_id(kin.site);

@@ -27,4 +27,4 @@ trajectory:
     frame: world
     angle: -1.0      # rad
     period: 8      # s
-solvers: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+solvers: [all]   # every solver of `ikbench list`, plug-ins included

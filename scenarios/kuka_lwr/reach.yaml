@@ -15,4 +15,4 @@ trajectory:
   from: [0.0, 0.47, 0.57]   # m
   to: [0.0, 0.8036, 0.7542]     # m
   period: 8        # s
-solvers: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+solvers: [all]   # every solver of `ikbench list`, plug-ins included

@@ -2,4 +2,4 @@
 # ../kuka_lwr/reach.yaml (5 cm beyond the stretched reach and back). 10 cases -> data/reach_kuka_lwr/.
 scenario: ../kuka_lwr/reach.yaml
 grid:
-  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  solver: [all]   # every solver of `ikbench list`, plug-ins included

@@ -2,4 +2,4 @@
 # ../ur5e/reach.yaml (5 cm beyond the stretched reach and back). 10 cases -> data/reach_ur5e/.
 scenario: ../ur5e/reach.yaml
 grid:
-  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  solver: [all]   # every solver of `ikbench list`, plug-ins included

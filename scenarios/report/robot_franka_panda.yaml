@@ -2,4 +2,4 @@
 # ../franka_panda/figure8.yaml (the LWR's row is solvers.yaml with H = paper). 10 cases -> data/robot_franka_panda/.
 scenario: ../franka_panda/figure8.yaml
 grid:
-  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  solver: [all]   # every solver of `ikbench list`, plug-ins included

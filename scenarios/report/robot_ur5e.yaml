@@ -2,4 +2,4 @@
 # ../ur5e/figure8.yaml (the LWR's row is solvers.yaml with H = paper). 10 cases -> data/robot_ur5e/.
 scenario: ../ur5e/figure8.yaml
 grid:
-  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  solver: [all]   # every solver of `ikbench list`, plug-ins included

@@ -2,5 +2,5 @@
 # with the paper's H and with H = M(θ) (the true kinetic energy). 20 cases -> data/solvers/sweep.csv.
 scenario: ../figure8.yaml
 grid:
-  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  solver: [all]   # every solver of `ikbench list`, plug-ins included
   H: [paper, mass]

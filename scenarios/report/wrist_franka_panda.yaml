@@ -2,4 +2,4 @@
 # ../franka_panda/wrist.yaml (pose task, the flange turned through the wrist alignment and back). 10 cases -> data/wrist_franka_panda/.
 scenario: ../franka_panda/wrist.yaml
 grid:
-  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  solver: [all]   # every solver of `ikbench list`, plug-ins included

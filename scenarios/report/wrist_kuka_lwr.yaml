@@ -2,4 +2,4 @@
 # ../kuka_lwr/wrist.yaml (pose task, the flange turned through the wrist alignment and back). 10 cases -> data/wrist_kuka_lwr/.
 scenario: ../kuka_lwr/wrist.yaml
 grid:
-  solver: [qp-pdnn, qp-exact, dls, pinv, transpose, rtk, nullspace-ke, kdl-pinv, kdl-wdls, kdl-nso]
+  solver: [all]   # every solver of `ikbench list`, plug-ins included

@@ -58,6 +58,18 @@ std::string solver_names() {
   return join_names([](const SolverEntry&) { return true; });
 }
 
+std::vector<std::string> expand_all_solvers(const std::vector<std::string>& names, bool pose_reaching) {
+  std::vector<std::string> all;
+  if (pose_reaching)
+    for (const auto* e : position_solver_catalog()) all.push_back(e->name);
+  for (const auto* e : solver_catalog()) all.push_back(e->name);
+  std::vector<std::string> out;
+  for (const auto& n : names)
+    for (const auto& x : n == "all" ? all : std::vector<std::string>{n})
+      if (std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
+  return out;
+}
+
 std::string bounded_solver_names() {
   return join_names([](const SolverEntry& s) { return s.takes_bounds; });
 }

@@ -478,6 +478,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
            "the dynamic mode supports level: velocity only (the servos track the integrated joint "
            "positions); level: acceleration is kinematic only");
   f.string_list("solvers", s.solvers);
+  s.solvers = expand_all_solvers(s.solvers, s.task == Task::pose_reaching);  // `all`: the catalog
   for (const auto& name : s.solvers)
     if (const std::string bad = not_a_solver_for(name, s.task); !bad.empty()) f.fail(f.child("solvers"), "solvers", bad);
   if (f.has("solver_params")) {

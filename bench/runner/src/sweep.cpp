@@ -91,24 +91,6 @@ class Progress {
 
 }  // namespace
 
-void add_solver_cases(Sweep& sw, const std::vector<std::string>& solvers) {
-  const auto dim = static_cast<std::size_t>(std::find(sw.keys.begin(), sw.keys.end(), "solver") - sw.keys.begin());
-  if (dim == sw.keys.size() || sw.cases.empty()) return;
-  const std::string first = sw.cases.front().solver;
-  std::vector<SweepCase> added;
-  for (const auto& name : solvers)
-    for (const auto& c : sw.cases) {
-      if (c.solver != first) continue;
-      SweepCase n = c;
-      n.solver = n.values[dim] = name;
-      n.scenario.solvers = {name};
-      n.scenario.validate();
-      n.id = case_id(n.scenario, name);  // not the copied case's: that would reuse its result
-      added.push_back(std::move(n));
-    }
-  sw.cases.insert(sw.cases.end(), added.begin(), added.end());
-}
-
 Sweep load_sweep(const std::string& path) {
   const YAML::Node root = load_yaml_file(path, "sweep");
   Sweep sw;
@@ -173,15 +155,7 @@ Sweep load_sweep(const std::string& path) {
       } catch (const InputError& e) {
         throw InputError(path + ": scenario: " + e.what());
       }
-      std::vector<std::string> all;
-      if (pose)
-        for (const auto* e : position_solver_catalog()) all.push_back(e->name);
-      for (const auto* e : solver_catalog()) all.push_back(e->name);
-      std::vector<std::string> expanded;
-      for (const auto& n : names)
-        for (const auto& x : n == "all" ? all : std::vector<std::string>{n})
-          if (std::find(expanded.begin(), expanded.end(), x) == expanded.end()) expanded.push_back(x);
-      names = std::move(expanded);
+      names = expand_all_solvers(names, pose);
     }
   } else {
     // the scenario's own solvers, as the last dimension

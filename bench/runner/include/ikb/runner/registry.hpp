@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ikb/solvers/position_solver.hpp"
 #include "ikb/solvers/solver_entry.hpp"
@@ -30,6 +31,11 @@ std::string solver_names();
 std::string bounded_solver_names();
 // The `solver_params:` sections (solver names and "kdl"), comma-separated.
 std::string solver_sections();
+
+// `names` with each "all" replaced by every solver of the catalog (plug-ins included; for pose
+// reaching the position solvers first, then the velocity ones), each name once, in order. What
+// a scenario's `solvers: [all]` and a sweep's `solver: [all]` mean.
+std::vector<std::string> expand_all_solvers(const std::vector<std::string>& names, bool pose_reaching);
 
 // The solver `name` with the scenario's parameters for it and the robot's facts (n, URDF).
 // Throws InputError for an unknown name or a failing factory.

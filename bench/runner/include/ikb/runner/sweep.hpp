@@ -48,11 +48,6 @@ struct Sweep {
 // file, the grid key and what is wrong (for unknown keys: the valid keys).
 Sweep load_sweep(const std::string& path);
 
-// Appends, for each of `solvers`, a copy of the cases of the sweep's first solver under that
-// solver's name (swept value, scenario, validated again, its own case id). Nothing if the sweep
-// has no `solver` key. (The report adds the plug-ins' solvers to its every-solver sweeps.)
-void add_solver_cases(Sweep& sweep, const std::vector<std::string>& solvers);
-
 // Runs every case in memory on `jobs` worker threads (0: std::thread::hardware_concurrency()),
 // each with its own solver and RobotData (ikb::run), without traces; one RobotModel per model
 // file, shared read-only. Result i is case i whatever `jobs` is. `progress`: cases done/total,
