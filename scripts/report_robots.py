@@ -6,14 +6,15 @@ DATA/reach_<robot>/ and DATA/wrist_<robot>/, and the traces in DATA/<path>/<robo
 "Pose reaching" (scenarios/<robot>/pose_reaching.yaml, 1000 queries) from DATA/pose_reaching_<robot>/
 beside TRAC-IK's published figures."""
 import csv
+import json
 import math
 import os
 
 from plot_figures import InputError, color_of
 from pose_reaching_table import PUBLISHED
 
-ROBOTS = [("kuka_lwr", "KUKA LWR"), ("kuka_iiwa14", "KUKA iiwa 14"), ("franka_panda", "Franka Panda"),
-          ("ur5e", "UR5e")]
+ROBOTS = []        # (robot, title), from DATA/robots.json (ikbench report: the robots of models/)
+FIGURE8 = {}       # robot -> the sweep folder of its figure-eight row ("solvers" for the paper's robot)
 REF = "pinv"                       # the unbounded pseudo-inverse the paper's claim is against
 CANDIDATES = ["qp-exact", "qp-pdnn", "dls"]
 ROBUST_FACTOR = 0.5                # "more robust": peak |θ̇ᵢ|/θ̇maxᵢ ≤ this × pinv's, on every robot
@@ -59,6 +60,13 @@ def _trace(path):
 
 
 def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
+    with open(os.path.join(D, "robots.json"), encoding="utf-8") as f:
+        robots = json.load(f)
+    ROBOTS[:] = [(r["robot"], r["title"]) for r in robots]
+    FIGURE8.clear()
+    FIGURE8.update({r["robot"]: r["figure8_sweep"] for r in robots})
+    if not ROBOTS:
+        raise InputError(os.path.join(D, "robots.json") + ": no robot")
     _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB)
     _pose_reaching(D, H, P, TAB)
 
@@ -67,12 +75,12 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     fig_rows = {}
     H(2, "Every solver on every robot")
     P("Every solver of `ikbench list` on each robot's figure-eight (`scenarios/<robot>/figure8.yaml`, "
-      "60 s; the LWR's row is the paper's scenario from the solvers sweep, H = paper). Δr and peak: "
+      "60 s; the paper's robot's row is the paper's scenario from the solvers sweep, H = paper). Δr and peak: "
       "eq. 31's error; KE: ½θ̇ᵀHθ̇ with the scenario's H; margin: the closest any joint came to a "
       "position limit; solve time: wall clock, shared machine.")
     table = []
     for robot, name in ROBOTS:
-        folder = "solvers" if robot == "kuka_lwr" else "robot_" + robot
+        folder = FIGURE8[robot]
         sw = Sweep(os.path.join(D, folder, "sweep.csv"))
         rows = _rows(sw, load_timing(os.path.join(D, folder, "sweep_timing.csv")))
         fig_rows[robot] = (sw, rows)
@@ -84,7 +92,7 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
                           "%.0f" % tm[0], sw.get(r, "status")])
     TAB(["robot", "solver", "Δr [mm]", "peak [mm]", "mean KE [J]", "margin [deg]", "solve ns mean",
          "status"], table)
-    solvers = list(fig_rows["kuka_lwr"][1].keys())
+    solvers = list(fig_rows[ROBOTS[0][0]][1].keys())  # the paper's robot's, first
     fig, axes = plt.subplots(2, len(ROBOTS), figsize=(13, 8.5), sharey="row")
     for col, (robot, name) in enumerate(ROBOTS):
         sw, rows = fig_rows[robot]
@@ -116,8 +124,9 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     P("The paper's title claim: the QP \"is more robust to singularities\" than pseudo-inverse "
       "methods, on two singular paths per robot. `scenarios/<robot>/reach.yaml` drives the flange along "
       "a ray from the shoulder to 5 cm beyond the arm's stretched reach R and back (8 s; R from the "
-      "kinematics: the largest shoulder-to-flange distance within the joint ranges, shoulder = joint 2's "
-      "anchor at θ = 0). `scenarios/<robot>/wrist.yaml` (pose task) holds the flange in place and turns "
+      "kinematics: the largest distance from the shoulder, joint 2's anchor, to the flange within the "
+      "ranges of joints 2..n; a target is reachable within R of the shoulder's arc about joint 1's axis, "
+      "which for these arms, their shoulder on that axis, is the shoulder itself). `scenarios/<robot>/wrist.yaml` (pose task) holds the flange in place and turns "
       "it about the wrist joint's axis and back (8 s), so the exact solution crosses the wrist alignment "
       "twice: KUKA θ6 = 0 and UR5e θ5 = 0 (two wrist axes on one line), Panda θ6 = π (joints 5 and 7 "
       "parallel, 0.088 m apart). On the 6-joint UR5e that is a true singularity (the 6×6 Jacobian "

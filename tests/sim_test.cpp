@@ -7,6 +7,7 @@
 #include "test_problems.hpp"
 
 #include "ikb/core/error.hpp"
+#include "ikb/runner/robots.hpp"
 #include "ikb/sim/robot_data.hpp"
 
 namespace ikb {
@@ -211,8 +212,10 @@ double chain_vs_mujoco(const std::string& scene, const std::string& site, int tr
 }
 
 TEST(Sim, ChainKinematicsEqualsMujocosKinematics) {
-  for (const char* robot : {"kuka_lwr", "kuka_iiwa14", "franka_panda", "ur5e"})
-    EXPECT_LE(chain_vs_mujoco(std::string(IKB_MODELS_DIR) + "/" + robot + "/scene.xml", "ee", 1000), 1e-12) << robot;
+  const auto robots = robot_folders(IKB_MODELS_DIR);  // every robot of models/
+  ASSERT_GE(robots.size(), 4u);
+  for (const RobotFolder& robot : robots)
+    EXPECT_LE(chain_vs_mujoco((robot.dir / "scene.xml").string(), "ee", 1000), 1e-12) << robot.name;
 }
 
 // The chain's general paths, which the robots of models/ do not take: tilted axes (Rodrigues),

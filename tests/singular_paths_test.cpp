@@ -11,6 +11,7 @@
 #include <random>
 
 #include "ikb/runner/registry.hpp"
+#include "ikb/runner/robots.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/scenario.hpp"
 #include "ikb/sim/model_cache.hpp"
@@ -19,7 +20,12 @@
 namespace ikb {
 namespace {
 
-const std::vector<std::string> kRobots{"kuka_lwr", "kuka_iiwa14", "franka_panda", "ur5e"};
+// Every robot of models/ (robot_folders): each must have its reach, elbow and wrist scenarios.
+const std::vector<std::string> kRobots = [] {
+  std::vector<std::string> names;
+  for (const RobotFolder& r : robot_folders(IKB_MODELS_DIR)) names.push_back(r.name);
+  return names;
+}();
 
 Scenario reach_scenario(const std::string& robot) {
   return load_scenario(IKB_SOURCE_DIR "/scenarios/" + robot + "/reach.yaml");

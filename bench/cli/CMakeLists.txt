@@ -1,7 +1,7 @@
 # ikbench — the command-line interface.
 add_executable(ikbench main.cpp bench_command.cpp check_solver_command.cpp data_dir.cpp plugin_option.cpp report_command.cpp
   report_robots.cpp slurm_script.cpp sweep_command.cpp)
-target_link_libraries(ikbench PRIVATE ikb::runner ikb::suite ikb::contract CLI11::CLI11 ikb::options)
+target_link_libraries(ikbench PRIVATE ikb::runner ikb::suite ikb::contract CLI11::CLI11 nlohmann_json::nlohmann_json ikb::options)
 if(IKB_WITH_RENDER)  # `ikbench render` and the report's stills
   target_link_libraries(ikbench PRIVATE ikb::render)
 else()  # the same declarations, each refusing with one line

@@ -170,17 +170,19 @@ int report_command(const ReportOptions& o) {
       {"lag", (scenarios / "report" / "lag.yaml").string()},
       {"steps_dt", (scenarios / "report" / "steps_dt.yaml").string()},
       {"posture", (scenarios / "report" / "posture.yaml").string()}};
-  const auto robot_sweeps = robot_sweep_files(scenarios);  // the robot sections (report_robots.hpp)
-  sweep_files.insert(sweep_files.end(), robot_sweeps.begin(), robot_sweeps.end());
   const std::vector<std::string> pair{"qp-pdnn", "dls"};
 
   // Load and validate every scenario and sweep (InputError names the file and field).
   const auto t_load = Clock::now();
   Scenario kin = load_scenario(f_kin), dyn = load_scenario(f_dyn), lim = load_scenario(f_lim),
            stiff = load_scenario(f_stiff);
+  // the robot sections (report_robots.hpp): the robots of models/ with their scenario files
+  const std::vector<ReportRobot> robots = report_robots(source / "models", scenarios, kin.model);
+  const auto robot_sweeps = robot_sweep_files(robots, scenarios);
+  sweep_files.insert(sweep_files.end(), robot_sweeps.begin(), robot_sweeps.end());
   std::vector<Sweep> sweeps;
   for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));  // `solver: [all]`: plug-ins too
-  const std::vector<SingularRun> singular = load_singular_scenarios(scenarios);
+  const std::vector<SingularRun> singular = load_singular_scenarios(robots, scenarios);
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
   model.site_id(kin.site);
   if (stiff.model != kin.model || lim.model != kin.model)
@@ -279,6 +281,7 @@ int report_command(const ReportOptions& o) {
     m += "},\n";
     m += "  \"ikbench_version\": " + json_string(ikb::kVersion) + "\n}\n";
     write_file_atomic(data / "manifest.json", m);
+    write_file_atomic(data / "robots.json", robots_json(robots));
   }
 
   step("script", "report.py", [&] {

@@ -1,27 +1,63 @@
 #include "report_robots.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+
 namespace ikb::cli {
 
-const std::vector<std::string>& report_robots() {
-  static const std::vector<std::string> robots{"kuka_lwr", "kuka_iiwa14", "franka_panda", "ur5e"};
-  return robots;
-}
+namespace fs = std::filesystem;
 
-std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::filesystem::path& scenarios) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& r : report_robots())
-    if (r != "kuka_lwr") out.emplace_back("robot_" + r, (scenarios / "report" / ("robot_" + r + ".yaml")).string());
-  for (const char* path : {"reach", "wrist", "pose_reaching"})
-    for (const auto& r : report_robots())
-      out.emplace_back(path + ("_" + r), (scenarios / "report" / (path + ("_" + r) + ".yaml")).string());
+std::vector<ReportRobot> report_robots(const fs::path& models, const fs::path& scenarios, const std::string& paper_model) {
+  std::vector<ReportRobot> out;
+  std::error_code ec;
+  for (const RobotFolder& f : robot_folders(models)) {
+    const bool paper = fs::equivalent(f.dir / "scene.xml", paper_model, ec);
+    std::vector<fs::path> needed;
+    for (const char* s : {"figure8", "reach", "wrist", "pose_reaching"})
+      needed.push_back(scenarios / f.name / (std::string(s) + ".yaml"));
+    for (const char* s : {"reach_", "wrist_", "pose_reaching_"})
+      needed.push_back(scenarios / "report" / (s + f.name + ".yaml"));
+    if (!paper) needed.push_back(scenarios / "report" / ("robot_" + f.name + ".yaml"));
+    std::string missing;
+    for (const auto& p : needed)
+      if (!fs::is_regular_file(p, ec)) missing += (missing.empty() ? "" : ", ") + fs::relative(p, scenarios.parent_path(), ec).string();
+    if (!missing.empty()) {
+      std::fprintf(stderr, "report: models/%s is not in the robot sections: no %s (`ikbench bench %s` benchmarks it)\n",
+                   f.name.c_str(), missing.c_str(), f.name.c_str());
+      continue;
+    }
+    out.push_back({f, paper ? "solvers" : "robot_" + f.name});
+  }
+  std::stable_partition(out.begin(), out.end(), [](const ReportRobot& r) { return r.figure8_sweep == "solvers"; });
   return out;
 }
 
-std::vector<SingularRun> load_singular_scenarios(const std::filesystem::path& scenarios) {
+std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::vector<ReportRobot>& robots,
+                                                                   const fs::path& scenarios) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& r : robots)
+    if (r.figure8_sweep != "solvers")
+      out.emplace_back(r.figure8_sweep, (scenarios / "report" / (r.figure8_sweep + ".yaml")).string());
+  for (const char* path : {"reach", "wrist", "pose_reaching"})
+    for (const auto& r : robots)
+      out.emplace_back(path + ("_" + r.folder.name), (scenarios / "report" / (path + ("_" + r.folder.name) + ".yaml")).string());
+  return out;
+}
+
+std::string robots_json(const std::vector<ReportRobot>& robots) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const auto& r : robots)
+    j.push_back({{"robot", r.folder.name}, {"title", r.folder.title}, {"figure8_sweep", r.figure8_sweep}});
+  return j.dump(1) + "\n";
+}
+
+std::vector<SingularRun> load_singular_scenarios(const std::vector<ReportRobot>& robots, const fs::path& scenarios) {
   std::vector<SingularRun> out;
   for (const char* path : {"reach", "wrist"})
-    for (const auto& r : report_robots())
-      out.push_back({path, r, load_scenario((scenarios / r / (path + std::string(".yaml"))).string())});
+    for (const auto& r : robots)
+      out.push_back({path, r.folder.name, load_scenario((scenarios / r.folder.name / (path + std::string(".yaml"))).string())});
   return out;
 }
 

@@ -1,29 +1,42 @@
 #pragma once
-// The report's robot sections ("Every solver on every robot", "Robust to singularities?"): the
-// sweeps they read and the reach runs whose traces the ‖θ̇‖-over-time figure draws.
+// The report's robot sections ("Every solver on every robot", "Robust to singularities?", "Pose
+// reaching"): the robots they cover, the sweeps they read and the reach runs whose traces the
+// ‖θ̇‖-over-time figure draws.
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ikb/runner/robots.hpp"
 #include "ikb/runner/scenario.hpp"
 
 namespace ikb::cli {
 
-// The robots, in the report's order (folders of models/ and scenarios/).
-const std::vector<std::string>& report_robots();
-// (data folder name, sweep file): robot_<robot> (figure8, every solver; the LWR's is the solvers
-// sweep), reach_<robot> (reach, every solver), wrist_<robot> (wrist, every solver) and
-// pose_reaching_<robot> (1000 pose-reaching queries, the position solvers and qp-exact), under
-// scenarios/report/.
-std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::filesystem::path& scenarios);
+// A robot of models/ (robot_folders) in the report, with the sweep of its figure-eight row.
+struct ReportRobot {
+  RobotFolder folder;
+  std::string figure8_sweep;  // "solvers" for the paper's robot (the paper's scenario), else robot_<name>
+};
+// The robots of `models` whose files the sections read are all there: scenarios/<robot>/
+// figure8, reach, wrist and pose_reaching.yaml, and scenarios/report/reach_, wrist_ and
+// pose_reaching_<robot>.yaml (and robot_<robot>.yaml, but for the paper's robot: the one whose
+// scene.xml is `paper_model`, listed first; the others by name). A robot folder without them is
+// named on stderr with what is missing (`ikbench bench NAME` benchmarks any robot).
+std::vector<ReportRobot> report_robots(const std::filesystem::path& models, const std::filesystem::path& scenarios,
+                                       const std::string& paper_model);
+// (data folder name, sweep file): robot_<robot>, reach_<robot>, wrist_<robot>, pose_reaching_<robot>.
+std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::vector<ReportRobot>& robots,
+                                                                   const std::filesystem::path& scenarios);
+// DATA/robots.json for scripts/report_robots.py: [{"robot", "title", "figure8_sweep"}, ...].
+std::string robots_json(const std::vector<ReportRobot>& robots);
 // scenarios/<robot>/reach.yaml and wrist.yaml per robot, loaded and checked, and the solvers whose
 // traces the report keeps (DIR/data/<path>/<robot>/<solver>/, path = reach or wrist).
 struct SingularRun {
   std::string path, robot;
   Scenario scenario;
 };
-std::vector<SingularRun> load_singular_scenarios(const std::filesystem::path& scenarios);
+std::vector<SingularRun> load_singular_scenarios(const std::vector<ReportRobot>& robots,
+                                                 const std::filesystem::path& scenarios);
 const std::vector<std::string>& singular_trace_solvers();
 
 }  // namespace ikb::cli

@@ -10,6 +10,7 @@ add_library(ikb_runner
   src/param_yaml.cpp
   src/plugins.cpp
   src/registry.cpp
+  src/robots.cpp
   src/run.cpp
   src/run_pose_reaching.cpp
   src/run_checks.cpp
