@@ -1,7 +1,8 @@
 #!/bin/bash
 # `ikbench bench` end to end, unedited, on URDFs of each shape users bring (an offset shoulder, a
-# tree with a moving gripper, continuous joints, no inertials) and on a built-in robot: every
-# standard path placed with a start posture, bench.json/md written; on the offset-shoulder arm
+# tree with a moving gripper, continuous joints, no inertials, two arms with mimic fingers) and on
+# a built-in robot: every standard path placed with a start posture, bench.json/md written; on the
+# offset-shoulder arm
 # the reach path ends 5 cm (±5 mm) beyond the true reach and time_unreachable_s > 0; bench.html
 # renders in headless Chromium with every image loaded (skipped without chromium).
 #   tests/bench_test.sh [IKBENCH_BINARY]
@@ -40,6 +41,7 @@ run offset "$ROOT/tests/data/offset_shoulder.urdf" --ee-link tool0
 run tree "$ROOT/tests/data/tree_gripper.urdf" --ee-link flange
 run continuous "$ROOT/tests/data/continuous6.urdf" --ee-link tool0
 run massless "$ROOT/tests/data/no_inertia.urdf" --ee-link tool
+run two_arms "$ROOT/tests/data/two_arms.urdf" --ee-link left_tool --base-link torso
 run lwr kuka_lwr
 # bad input: a name that is neither a robot nor a URDF, a URDF without --ee-link
 "$IKBENCH" bench no_such_robot --out "$TMP/x" >/dev/null 2>"$TMP/err" && fail "no_such_robot accepted"

@@ -10,6 +10,7 @@
 #include "ikb/core/error.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/registry.hpp"
+#include "ikb/runner/robots.hpp"
 #include "ikb/runner/shard.hpp"
 #include "ikb/runner/sweep_dir.hpp"
 #include "ikb/suite/bench.hpp"
@@ -49,8 +50,7 @@ RobotSource resolve_robot(const BenchCliOptions& o, const fs::path& scenarios) {
   const fs::path urdf(o.robot);
   if (urdf.extension() != ".urdf" || !fs::is_regular_file(urdf, ec)) {
     std::string names;
-    for (const auto& e : fs::directory_iterator(data_dir() / "models", ec))
-      if (fs::is_regular_file(e.path() / "robot.yaml")) names += (names.empty() ? "" : ", ") + e.path().filename().string();
+    for (const RobotFolder& r : robot_folders(data_dir() / "models")) names += (names.empty() ? "" : ", ") + r.name;
     throw InputError("ROBOT '" + o.robot + "': neither a built-in robot (" + names + ") nor a .urdf file");
   }
   if (o.ee_link.empty()) throw InputError("--ee-link: required with a URDF (the link whose frame is the flange)");
