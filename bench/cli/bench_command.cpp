@@ -9,6 +9,7 @@
 #include "data_dir.hpp"
 #include "ikb/core/error.hpp"
 #include "ikb/runner/output.hpp"
+#include "ikb/runner/publish.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/runner/robots.hpp"
 #include "ikb/runner/shard.hpp"
@@ -70,6 +71,8 @@ PlaceOptions place_options(const BenchCliOptions& o) {
 int place_command(const BenchCliOptions& o) {
   const fs::path dir = o.out.empty() ? fs::path("out") / "place" : fs::path(o.out);
   const RobotSource src = resolve_robot(o, dir / "scenarios");
+  check_robot_fragment(src.fragment, dir);
+  claim_output_folder(dir, "place");  // after the robot is checked: a bad ROBOT creates nothing
   const Placement p = place_in(src.label, src.fragment, dir, place_options(o));
   std::fputs(placement_summary(p).c_str(), stdout);
   std::printf("-> %s (reach, region, and per path its trajectory block and start postures)\n",
@@ -133,6 +136,8 @@ int bench_command(const BenchCliOptions& o) {
                             pose_reaching_solver_names());
     }
   }
+  check_robot_fragment(src.fragment, dir);
+  claim_output_folder(dir, "bench");  // after the robot and solvers are checked: bad input creates nothing
   const BenchPlan plan = plan_bench(src.label, src.fragment, dir, place_options(o), solvers, position, o.pose_samples);
   std::fputs(placement_summary(plan.placement).c_str(), stdout);
   if (o.slurm.slurm) return slurm_bench(o, dir, plan.sweep.cases.size());

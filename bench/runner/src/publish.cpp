@@ -1,4 +1,5 @@
 #include "ikb/runner/publish.hpp"
+#include "ikb/runner/output.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -120,6 +121,39 @@ std::string sibling(const fs::path& target, const char* kind) {
 
 }  // namespace
 
+std::string output_kind(const fs::path& dir) {
+  std::ifstream in(dir / kOutputMarker);
+  std::string word[3];
+  if (!(in >> word[0] >> word[1] >> word[2]) || word[0] != "written" || word[1] != "by") return "";
+  std::string kind;
+  if (!(in >> kind)) return "";
+  while (!kind.empty() && (kind.back() == ';' || kind.back() == ',')) kind.pop_back();
+  return word[2] == "ikbench" ? kind : "";
+}
+
+void check_output_kind(const fs::path& dir, const std::string& kind) {
+  const std::string found = output_kind(dir);
+  if (found.empty() || found == kind) return;
+  throw InputError(dir.string() + ": holds the output of `ikbench " + found + "` (" + kOutputMarker +
+                   " says so), not of `ikbench " + kind + "`: choose another output folder, or remove that one first");
+}
+
+void claim_output_folder(const fs::path& dir, const std::string& kind) {
+  const fs::path t = output_target(dir);
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(t))) {
+    if (!fs::is_directory(fs::symlink_status(t)))
+      refuse(dir, "exists and is not a folder: remove it or choose another output folder");
+    if (!fs::exists(t / kOutputMarker) && !fs::is_empty(t, ec))
+      refuse(dir, "exists and was not written by ikbench (no " + std::string(kOutputMarker) +
+                      " inside): remove it or choose another output folder");
+    check_output_kind(t, kind);
+  }
+  fs::create_directories(t, ec);
+  if (ec) refuse(dir, "cannot create output folder: " + ec.message());
+  write_file_atomic(t / kOutputMarker, "written by ikbench " + kind + "; kept and updated by the next one\n");
+}
+
 std::string temp_suffix() { return "-" + std::to_string(::getpid()) + "-" + random_hex(); }
 
 bool pid_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
@@ -200,6 +234,7 @@ PublishedDir::PublishedDir(const fs::path& target, const std::string& what) {
       if (!fs::exists(t / kOutputMarker) && !fs::is_empty(t, ec))
         refuse(target, "exists and was not written by ikbench (no " + std::string(kOutputMarker) +
                            " inside): it would be replaced whole; remove it or choose another output folder");
+      check_output_kind(t, what);  // a finished sweep is not replaced by a run with a typo in --out
     }
     tmp_ = parent / sibling(t, "tmp");
     if (!fs::create_directory(tmp_, ec) || ec)

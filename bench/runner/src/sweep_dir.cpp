@@ -47,6 +47,7 @@ SweepDir::SweepDir(const fs::path& dir, bool fresh) {
     if (!marked && !fs::is_empty(t, ec))
       throw InputError(dir.string() + ": exists and was not written by ikbench (no " + std::string(kOutputMarker) +
                        " inside); remove it or choose another output folder");
+    check_output_kind(t, "sweep");
     for (const auto& e : fs::directory_iterator(t, ec)) {
       const std::string n = e.path().filename().string();
       if (!is_sweep_file(n) && !is_temp(n))

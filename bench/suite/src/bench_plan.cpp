@@ -2,6 +2,7 @@
 // the sweep over them (bench.hpp).
 #include "ikb/runner/case_id.hpp"
 #include "ikb/runner/output.hpp"
+#include "ikb/runner/publish.hpp"
 #include "ikb/runner/scenario.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/sim/robot_model.hpp"
@@ -19,6 +20,16 @@ std::string posture_yaml(const JointVec& q) {
 }
 
 }  // namespace
+
+void check_robot_fragment(const std::string& robot_fragment, const fs::path& dir) {
+  const fs::path t = output_target(dir);
+  fs::create_directories(t.parent_path());
+  const ScratchDir probe(t.parent_path() / ("." + t.filename().string() + ".tmp" + temp_suffix()));
+  fs::create_directories(probe.path() / "scenarios");
+  write_file_atomic(probe.path() / "scenarios" / "robot.yaml", robot_fragment);
+  const Scenario robot = load_scenario((probe.path() / "scenarios" / "robot.yaml").string());
+  shared_model(robot.model)->site_id(robot.site);
+}
 
 Placement place_in(const std::string& label, const std::string& robot_fragment, const fs::path& dir,
                    const PlaceOptions& options) {

@@ -19,6 +19,18 @@ namespace ikb {
 
 inline constexpr const char* kOutputMarker = ".ikbench-output";
 
+// The command that wrote an output folder, from its marker ("written by ikbench KIND; ..."): run,
+// render, report, sweep (a merge's folder is a sweep's), bench, place; "" without a marker or
+// with one that names no command.
+std::string output_kind(const std::filesystem::path& dir);
+// InputError if `dir` holds the output of another command than `kind` (a typo in --out must not
+// replace or mix into a finished study).
+void check_output_kind(const std::filesystem::path& dir, const std::string& kind);
+// A durable output folder of `kind` (bench, place: files added and rewritten in place, never
+// replaced whole): created if missing; an existing one must be empty or marked by the same
+// command; the marker is written. Throws InputError.
+void claim_output_folder(const std::filesystem::path& dir, const std::string& kind);
+
 // `target` absolute and lexically normal; InputError if it is '.', '..', the root or a folder
 // holding the current one (output folders are replaced or cleaned whole).
 std::filesystem::path output_target(const std::filesystem::path& target);
