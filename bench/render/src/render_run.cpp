@@ -54,6 +54,8 @@ struct IgnoreSigpipe {
 
 }  // namespace
 
+constexpr double kMaxFps = 240;  // a video player's ceiling; more only multiplies the frames
+
 void validate(const RenderOptions& o) {
   if (o.width < 1 || o.width > kMaxSize)
     throw InputError("render: --width: must be an integer in [1, " + std::to_string(kMaxSize) + "], got " +
@@ -61,8 +63,9 @@ void validate(const RenderOptions& o) {
   if (o.height < 1 || o.height > kMaxSize)
     throw InputError("render: --height: must be an integer in [1, " + std::to_string(kMaxSize) + "], got " +
                      std::to_string(o.height));
-  if (!std::isfinite(o.fps) || !(o.fps > 0))
-    throw InputError("render: --fps: must be a finite number > 0, got " + format("%g", o.fps));
+  if (!std::isfinite(o.fps) || !(o.fps > 0) || o.fps > kMaxFps)
+    throw InputError("render: --fps: must be a finite number in (0, " + format("%g", kMaxFps) +
+                     "] frames per second, got " + format("%g", o.fps));
   if (!std::isfinite(o.every_s) || !(o.every_s > 0))
     throw InputError("render: --every-s: must be a finite number > 0 (simulated seconds per frame), got " +
                      format("%g", o.every_s));

@@ -136,6 +136,9 @@ YAML::Node load_chain(const std::string& path, std::vector<std::string>& chain) 
   YAML::Node base = load_chain(base_path.string(), chain);
   // paths in the base file stay relative to the base file
   const YAML::Node& cbase = base;
+  if (cbase.IsDefined() && !cbase.IsNull() && !cbase.IsMap())
+    throw InputError(at + "file '" + base_path.string() + "' holds a " + (cbase.IsSequence() ? "list" : "single value") +
+                     " at its top level; a scenario file is a mapping of keys (dt: 0.001, ...)");
   if (cbase.IsMap()) {
     for (const char* key : {"model", "urdf", "robot"})
       if (cbase[key] && cbase[key].IsScalar() && !croot[key])
