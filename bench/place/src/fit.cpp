@@ -114,7 +114,7 @@ void fit_path(PlacedPath& path, const ArmReach& reach, const DexterousRegion& re
     path.margin = slack.shell(from);
     return;
   }
-  // the standard placement (the type's own keys: in front of the robot, +y) stays if it fits
+  // the path stays where its own keys put it if it fits there
   const double standard = path_slack(*make_trajectory(entry, path.params), path.duration, slack);
   if (standard >= 0) {
     path.margin = standard;

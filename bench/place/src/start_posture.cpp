@@ -18,6 +18,7 @@ namespace {
 constexpr double kInside = 0.05;     // a start posture keeps 5 % of each range from the limits
 constexpr double kMinSigma = 0.05;   // m/rad: the smallest singular value of the position Jacobian
 constexpr double kDistinct = 0.2;    // rad: postures differ by at least this in some joint
+constexpr int kPool = 24;            // the most central solutions the start postures are taken from
 
 // [lo, hi] shrunk by kInside of the range (unchanged for a joint without finite limits)
 void inner_limits(const JointLimits& lim, JointVec& lo, JointVec& hi) {
@@ -54,13 +55,43 @@ double reach_point(RobotData& data, int site, const Eigen::Vector3d& target, con
   return err;
 }
 
-// The smallest distance of a joint to its limits, as a fraction of its range (0.5 without limits).
-double limit_margin(const JointVec& q, const JointLimits& lim) {
-  double m = 0.5;
-  for (int j = 0; j < q.size(); ++j)
-    if (std::isfinite(lim.lower(j)) && std::isfinite(lim.upper(j)))
-      m = std::min(m, std::min(q(j) - lim.lower(j), lim.upper(j) - q(j)) / (lim.upper(j) - lim.lower(j)));
-  return m;
+// How far q is from the middle of its ranges: Σ ((θᵢ − midᵢ)/rangeᵢ)², a joint without finite
+// limits counted by its angle from 0 over 2π. The start postures are the solutions nearest to
+// the middle (the "natural" posture a person would pick: every joint as far from both limits as
+// the task allows), so that no joint starts near a limit it will have to leave.
+double off_centre(const JointVec& q, const JointLimits& lim) {
+  double sum = 0;
+  for (int j = 0; j < q.size(); ++j) {
+    const bool bounded = std::isfinite(lim.lower(j)) && std::isfinite(lim.upper(j));
+    const double d = bounded ? (q(j) - 0.5 * (lim.lower(j) + lim.upper(j))) / (lim.upper(j) - lim.lower(j))
+                             : std::remainder(q(j), 2 * std::numbers::pi) / (2 * std::numbers::pi);
+    sum += d * d;
+  }
+  return sum;
+}
+
+// The kinetic energy a minimum-norm follower spends on one period of the path from q: θ̇ = J⁺(ṙ_d
+// + kGain·(r_d − r)), Euler steps of kStep, mean of ½‖θ̇‖² (H = I; the paper's objective, eq. 5).
+// The start posture from which the path costs the least is the one a minimum-kinetic-energy
+// solver tracks best from (its Δr follows this cost closely). +∞ when the follower leaves the
+// path by more than kLost (a limit or a singularity in the way).
+double follow_cost(RobotData& data, int site, const Trajectory& path, const JointLimits& lim, JointVec q) {
+  constexpr double kStep = 0.01, kGain = 10, kLost = 0.02;
+  PositionJacobian J(3, q.size());
+  const int steps = std::max(1, static_cast<int>(path.period() / kStep));
+  double energy = 0;
+  for (int i = 0; i < steps; ++i) {
+    const double t = i * kStep;
+    data.set_positions(q);
+    const Eigen::Vector3d e = path.position(t) - data.site_position(site);
+    if (i > steps / 10 && e.norm() > kLost) return INFINITY;  // after the start offset is closed
+    data.site_jacobian(site, J);
+    const Eigen::Matrix3d A = J * J.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+    const JointVec dq = J.transpose() * A.ldlt().solve(path.velocity(t) + kGain * e);
+    energy += 0.5 * dq.squaredNorm();
+    q = (q + kStep * dq).cwiseMax(lim.lower).cwiseMin(lim.upper);
+  }
+  return energy / steps;
 }
 
 double sigma_min(const PositionJacobian& J) {
@@ -82,13 +113,15 @@ void find_postures(PlacedPath& path, const RobotModel& model, int site, const Pl
   PositionJacobian J(3, model.dof());
   std::uint64_t rng = o.seed ^ 0x9e3779b97f4a7c15ULL;
   const JointVec mid = mid_range(model.limits().lower, model.limits().upper);
-  // every solution of `attempts` descents, then the ones farthest from their limits, distinct
+  // every solution of `attempts` descents; the kPool distinct ones nearest to the middle of the
+  // ranges; for a tracking path, those ordered by follow_cost
   struct Solution {
     JointVec q;
-    double margin;
+    double off_centre;
   };
   std::vector<Solution> found;
-  const int attempts = 30 * o.postures;
+  // a fixed search for up to 40 postures, so that the first postures do not depend on --postures
+  const int attempts = 30 * std::max(o.postures, 40);
   for (int a = 0; a < attempts; ++a) {
     JointVec q = mid;
     if (a > 0) random_posture(model.limits().lower, model.limits().upper, rng, q);
@@ -98,16 +131,30 @@ void find_postures(PlacedPath& path, const RobotModel& model, int site, const Pl
     data.site_jacobian(site, J);
     if (sigma_min(J) < kMinSigma) continue;
     for (int j = 0; j < q.size(); ++j) q(j) = std::round(q(j) * 1e6) / 1e6;  // as written in YAML
-    found.push_back({q, limit_margin(q, model.limits())});
+    found.push_back({q, off_centre(q, model.limits())});
   }
-  std::stable_sort(found.begin(), found.end(), [](const Solution& x, const Solution& y) { return x.margin > y.margin; });
+  std::stable_sort(found.begin(), found.end(), [](const Solution& x, const Solution& y) { return x.off_centre < y.off_centre; });
+  // the pool: the kPool (at least `postures`) most central distinct solutions
+  std::vector<JointVec> pool;
+  const int pool_size = std::max(o.postures, kPool);
   for (const Solution& s : found) {
-    if (static_cast<int>(path.postures.size()) == o.postures) break;
-    const bool distinct = std::all_of(path.postures.begin(), path.postures.end(), [&](const JointVec& p) {
+    if (static_cast<int>(pool.size()) == pool_size) break;
+    const bool distinct = std::all_of(pool.begin(), pool.end(), [&](const JointVec& p) {
       return (p - s.q).cwiseAbs().maxCoeff() > kDistinct;
     });
-    if (distinct) path.postures.push_back(s.q);
+    if (distinct) pool.push_back(s.q);
   }
+  // a tracking path: the cheapest to follow first (the pool's order breaks ties)
+  if (path.family == PathFamily::tracking) {
+    std::vector<std::pair<double, std::size_t>> cost;
+    for (std::size_t i = 0; i < pool.size(); ++i) cost.emplace_back(follow_cost(data, site, *traj, model.limits(), pool[i]), i);
+    std::stable_sort(cost.begin(), cost.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<JointVec> ordered;
+    for (const auto& c : cost) ordered.push_back(pool[c.second]);
+    pool = std::move(ordered);
+  }
+  if (static_cast<int>(pool.size()) > o.postures) pool.resize(o.postures);
+  path.postures = std::move(pool);
   if (static_cast<int>(path.postures.size()) < o.postures)
     path.note += std::string(path.note.empty() ? "" : "; ") + std::to_string(path.postures.size()) + " of " +
                  std::to_string(o.postures) + " start postures found in " + std::to_string(attempts) + " attempts";

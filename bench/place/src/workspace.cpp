@@ -65,6 +65,13 @@ DexterousRegion sample_region(const RobotModel& model, int site, const PlaceOpti
   return r;
 }
 
+void move_with_shoulder(PlacedPath& path, const ArmReach& reach) {
+  const Eigen::Vector3d shift = reach.shoulder - kDrawnShoulder;
+  if (!shift.allFinite() || shift.norm() < 1e-9) return;
+  const Eigen::Vector3d c = bounding_box_center(*make_trajectory(*find_trajectory(path.type), path.params)) + shift;
+  path.params.set_values("center", {c.x(), c.y(), c.z()});
+}
+
 }  // namespace place_detail
 
 Placement place_robot(const RobotModel& model, const std::string& site, const PlaceOptions& options,
@@ -79,6 +86,7 @@ Placement place_robot(const RobotModel& model, const std::string& site, const Pl
   out.paths = standard_paths();
   Eigen::Vector3d anchor = Eigen::Vector3d::Constant(NAN);  // the first tracking path's r_d(0)
   for (PlacedPath& path : out.paths) {
+    if (path.family == PathFamily::tracking) place_detail::move_with_shoulder(path, out.reach);
     place_detail::fit_path(path, out.reach, out.region, anchor);
     if (path.family == PathFamily::tracking && !anchor.allFinite())
       anchor = make_trajectory(*find_trajectory(path.type), path.params)->position(0);

@@ -9,8 +9,6 @@
 namespace ikb {
 
 const std::vector<ParamSpec>& placement_params();
-// The midpoint of the path's bounding box over [0, period], sampled at 4097 times.
-Eigen::Vector3d bounding_box_center(const Trajectory& path);
 // The path moved as its placement keys say (the path itself when none is given). `own_center`:
 // the type declares `center` itself, as the midpoint of its path (then only scale and rotation
 // apply, about it).

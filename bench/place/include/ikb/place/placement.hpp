@@ -9,14 +9,16 @@
 //      keys of every type) that put it inside the region with margin: every sampled point p of the
 //      placed path within R − 0.15 R of the shoulder's arc, ≥ 0.3 R from it, ≥ 0.15 R from joint 1's
 //      axis, ≥ kFloor above z = 0 and within 0.12 R of a dexterous sample. A path that fits where
-//      its own keys put it (in front of the robot, as the paper's figure-eight) stays there; else
+//      its own keys put it stays there (the tracking paths are drawn in front of the LWR, as the
+//      paper's figure-eight, and first moved with the robot's shoulder: kDrawnShoulder); else
 //      the largest scale of 1, 0.8, 0.64, ... , 0.21 for which a candidate center fits, then the
 //      center with the largest margin, the path turned about z to face away from joint 1's axis.
 //      The stretch paths run radially from the shoulder's arc through the figure-eight's r_d(0);
 //      the wrist path holds the flange there.
 //   4. Start postures: by damped least squares from the mid-range posture and from seeded random
 //      ones, to a point kStartOffset from r_d(0) towards the shoulder, well inside the limits and
-//      away from singularities, pairwise distinct.
+//      away from singularities, pairwise distinct; the solutions nearest to the middle of the
+//      joint ranges first (posture 0 is the "natural" one a person would pick).
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -32,6 +34,9 @@ class RobotModel;
 
 inline constexpr double kFloor = 0.1;         // m above z = 0
 inline constexpr double kStartOffset = 0.0424;  // m from r_d(0): the paper scenario's start offset
+// The shoulder the standard paths are drawn for: the KUKA LWR's (joint 2's anchor, m), the
+// paper's robot; on another arm they start out moved with its shoulder.
+inline const Eigen::Vector3d kDrawnShoulder{0.0, 0.0, 0.3105};
 
 struct PlaceOptions {
   int samples = 20000;      // postures sampled for the dexterous region
@@ -95,6 +100,8 @@ std::string placement_summary(const Placement& p);
 
 namespace place_detail {
 DexterousRegion sample_region(const RobotModel& model, int site, const PlaceOptions& o);
+// A standard tracking path, drawn for kDrawnShoulder, moved by the robot's shoulder − it.
+void move_with_shoulder(PlacedPath& path, const ArmReach& reach);
 // Fits `path` into the region (sets params' placement, scale, margin, note). A stretch or wrist
 // path starts at `anchor` (the first tracking path's r_d(0); NaN: the region point deepest in
 // the shell).

@@ -61,6 +61,9 @@ const TrajectoryEntry* find_trajectory(std::string_view type);
 std::string trajectory_types();
 // check_params, then make: the one way to build a trajectory from a ParamSet.
 std::unique_ptr<Trajectory> make_trajectory(const TrajectoryEntry& entry, const ParamSet& params);
+// The midpoint of the path's bounding box over [0, period], sampled at 4097 times (where
+// `center` puts a path; src/placement.cpp).
+Eigen::Vector3d bounding_box_center(const Trajectory& path);
 // The catalog as Markdown: one section per type, a table of its keys (docs/trajectories.md is
 // this text; a test keeps them equal).
 std::string trajectory_docs();

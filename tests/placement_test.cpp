@@ -1,0 +1,95 @@
+// The placement (bench/place) against the hand-placed scenarios scenarios/<robot>/figure8.yaml of
+// every robot of models/: a path that fits where its keys put it stays there, and the start
+// posture the placement finds for it tracks as well as the hand-picked one (Δr of eq. 31 within
+// 20 % for dls, qp-exact and qp-pdnn); the bench's own figure-eight (the paper's, moved with the
+// shoulder) is the hand-placed one wherever that one is the paper's moved with the shoulder.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <utility>
+
+#include "ikb/place/placement.hpp"
+#include "ikb/runner/robots.hpp"
+#include "ikb/runner/run.hpp"
+#include "ikb/runner/scenario.hpp"
+#include "ikb/sim/model_cache.hpp"
+#include "ikb/sim/robot_model.hpp"
+#include "ikb/trajectories/trajectory.hpp"
+
+namespace ikb {
+namespace {
+
+constexpr double kTolerance = 0.2;  // the bench issue's "within 20 %"
+const char* const kSolvers[] = {"dls", "qp-exact", "qp-pdnn"};
+
+PlacedPath hand_path(const Scenario& sc) {
+  PlacedPath p;
+  p.name = "figure_eight";
+  p.type = sc.trajectory_type;
+  p.params = sc.trajectory_params;
+  p.duration = sc.duration;
+  p.approach = sc.approach_duration;
+  return p;
+}
+
+double delta_r(const Scenario& sc, const RobotModel& model, const std::string& solver) {
+  return run_kinematic(sc, model, solver, {}, TraceMode::none).summary.metric("mean_error_m");
+}
+
+TEST(Placement, KeepsAHandPlacedFigureEightAndItsStartPostureTracksAsWell) {
+  int robots = 0;
+  for (const RobotFolder& robot : robot_folders(IKB_MODELS_DIR)) {
+    const Scenario hand = load_scenario(IKB_SOURCE_DIR "/scenarios/" + robot.name + "/figure8.yaml");
+    const auto model = shared_model(hand.model);
+    PlaceOptions options;
+    const int site = model->site_id(hand.site);
+    const DexterousRegion region = place_detail::sample_region(*model, site, options);
+    PlacedPath path = hand_path(hand);
+    place_detail::fit_path(path, model->reach(), region, Eigen::Vector3d::Constant(NAN));
+    SCOPED_TRACE(robot.name);
+    EXPECT_GE(path.margin, 0) << "the hand-placed figure-eight fits where it is";
+    EXPECT_FALSE(path.params.given("center")) << "so it is not moved";
+    place_detail::find_postures(path, *model, site, options);
+    ASSERT_FALSE(path.postures.empty());
+    Scenario placed = hand;
+    placed.initial_posture = path.postures.front();
+    for (const char* solver : kSolvers) {
+      const double h = delta_r(hand, *model, solver), p = delta_r(placed, *model, solver);
+      std::cout << robot.name << " " << solver << ": Δr hand-placed " << 1e3 * h << " mm, placement's posture "
+                << 1e3 * p << " mm\n";
+      EXPECT_LE(std::abs(p / h - 1), kTolerance) << solver;
+    }
+    ++robots;
+  }
+  EXPECT_GE(robots, 4);
+}
+
+// The bench's figure-eight is the paper's moved with the shoulder; where a hand-placed scenario
+// did that (the LWR: not moved, exactly; the iiwa: C raised by 5 cm, its shoulder's 4.95 cm
+// rounded), the placement gives that path.
+TEST(Placement, TheStandardFigureEightFollowsTheShoulder) {
+  for (const auto& [robot, tolerance] : {std::pair{"kuka_lwr", 1e-12}, std::pair{"kuka_iiwa14", 6e-4}}) {
+    const Scenario hand = load_scenario(std::string(IKB_SOURCE_DIR "/scenarios/") + robot + "/figure8.yaml");
+    const auto model = shared_model(hand.model);
+    PlaceOptions options;
+    options.postures = 1;
+    const Placement placement = place_robot(*model, hand.site, options, robot);
+    const PlacedPath& eight = placement.paths.front();
+    ASSERT_EQ(eight.name, "figure_eight");
+    SCOPED_TRACE(robot);
+    EXPECT_EQ(eight.scale, 1);
+    const auto placed = make_trajectory(*find_trajectory(eight.type), eight.params);
+    double worst = 0;
+    for (int i = 0; i <= 100; ++i) {
+      const double t = hand.duration * i / 100;
+      worst = std::max(worst, (placed->position(t) - hand.trajectory->position(t)).norm());
+    }
+    EXPECT_LE(worst, tolerance);
+  }
+}
+
+}  // namespace
+}  // namespace ikb
