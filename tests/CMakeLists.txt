@@ -92,7 +92,7 @@ set_tests_properties(fuzz.regressions PROPERTIES LABELS bad_inputs TIMEOUT 300)
 # Output folders under faults (rerun, SIGINT/SIGTERM, kill -9, a second writer) for run, sweep,
 # render and report: never mixed, stale or left half-written (tests/faults/run_faults.py).
 add_test(NAME faults.output_folders COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/tests/faults/run_faults.py
-  --ikbench $<TARGET_FILE:ikbench>)
+  --ikbench $<TARGET_FILE:ikbench> --faulty $<TARGET_FILE:ikb_plugin_faulty>)
 set_tests_properties(faults.output_folders PROPERTIES LABELS faults TIMEOUT 600)
 # Sweeps through a real single-node Slurm (issue 11): a 4-shard job array and its merge give the
 # single-process sweep.csv. Skipped (77) without slurm-wlm/munge or root.

@@ -1,6 +1,8 @@
 // `ikbench place ROBOT` and `ikbench bench ROBOT` (bench_command.hpp).
 #include "bench_command.hpp"
 
+#include "case_limits.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -88,7 +90,7 @@ std::string bench_args(const BenchCliOptions& o) {
   if (!o.base_link.empty()) a += " --base-link " + shell_quoted(o.base_link);
   for (const auto& s : o.solvers) a += " --solver " + shell_quoted(s);
   return a + " --postures " + std::to_string(o.postures) + " --samples " + std::to_string(o.samples) +
-         " --pose-samples " + std::to_string(o.pose_samples);
+         " --pose-samples " + std::to_string(o.pose_samples) + case_limit_arguments(o.limits);
 }
 
 // Task I: `bench ROBOT --shard I/N --out DIR/shards/I --no-figures`; then `merge` of the shards'
@@ -145,6 +147,9 @@ int bench_command(const BenchCliOptions& o) {
   ro.jobs = o.jobs;
   ro.shard = shard;
   ro.fresh = o.fresh;
+  ro.retry_failed = o.retry_failed;
+  ro.case_timeout_s = o.limits.case_timeout_s;
+  ro.step_timeout_s = o.limits.step_timeout_s;
   const SweepReport rep = run_sweep_in(plan.sweep, dir / "sweep", ro);
   if (!shard.whole()) {
     std::printf("bench %s: shard %s: ran %zu of %zu cases -> %s/sweep/cases/; merge the shards' sweep folders "
@@ -200,10 +205,13 @@ BenchCommands add_bench_commands(CLI::App& app) {
   c.bench->add_option("--solver", b.solvers, "Solver to run (repeatable; default: every solver and position solver)");
   c.bench->add_option("--pose-samples", b.pose_samples, "Queries of the pose-reaching set (0: none)")
       ->check(CLI::Range(0, 1000000))->capture_default_str();
-  c.bench->add_option("--jobs", b.jobs, "Worker threads (default: the number of cores)")->check(CLI::Range(1u, 1024u));
+  c.bench->add_option("--jobs", b.jobs, "Worker processes (default: the number of cores)")->check(CLI::Range(1u, 1024u));
   c.bench->add_option("--out", b.out, "Output folder (default: out/bench/<robot>)");
   c.bench->add_option("--shard", b.shard, "Run only shard I of N of the cases (I/N), into DIR/sweep/cases");
   c.bench->add_flag("--fresh", b.fresh, "Start over: remove the case files of an earlier run first");
+  c.bench->add_flag("--retry-failed", b.retry_failed,
+                    "Run the cases that failed in an earlier run again (crashes and time-outs included)");
+  add_case_limit_options(*c.bench, b.limits);
   c.bench->add_flag("--no-figures", b.no_figures, "Write bench.json and bench.md only (no figures/, bench.html)");
   add_slurm_options(*c.bench, b.slurm, "bench's cases");
   return c;

@@ -3,6 +3,7 @@
 // ROBOT is a built-in robot (a folder models/<name>/ with robot.yaml) or a URDF file.
 #include <CLI/CLI.hpp>
 
+#include "case_limits.hpp"
 #include "slurm_script.hpp"
 
 #include <memory>
@@ -16,7 +17,8 @@ struct BenchCliOptions {
   int postures = 8, samples = 20000, pose_samples = 1000;
   unsigned jobs = 0;
   std::string shard = "0/1";
-  bool fresh = false, no_figures = false;
+  bool fresh = false, no_figures = false, retry_failed = false;
+  CaseLimits limits;
   SlurmOptions slurm;
   std::vector<std::string> plugins;  // --plugin PATH of the command, passed on to the Slurm tasks
 };

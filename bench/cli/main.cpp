@@ -12,6 +12,7 @@
 #include "ikb/core/version.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/render/render.hpp"
+#include "ikb/runner/isolation.hpp"
 #include "ikb/runner/metrics.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/progress.hpp"
@@ -23,6 +24,7 @@
 #include "ikb/sim/robot_model.hpp"
 #include "ikb/runner/registry.hpp"
 #include "bench_command.hpp"
+#include "case_limits.hpp"
 #include "check_solver_command.hpp"
 #include "plugin_option.hpp"
 #include "report_command.hpp"
@@ -34,6 +36,7 @@ struct RunOptions {
   std::string scenario;
   std::vector<std::string> solvers;
   std::string out;
+  ikb::cli::CaseLimits limits;
 };
 
 int run_command(const RunOptions& o) {
@@ -52,15 +55,38 @@ int run_command(const RunOptions& o) {
       o.out.empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(o.out);
 
   ikb::PublishedDir pub(out, "run");  // every solver's folder replaced together, or none
-  std::vector<ikb::Summary> rows;
-  for (const auto& name : sc.solvers) {
-    const ikb::RunResult r = ikb::run(sc, model, name, ikb::progress_hook(sc, name));
-    ikb::write_run(pub.path(), r);  // one trace in memory at a time
-    if (!r.summary.diverged_reason.empty())
-      std::fprintf(stderr, "ikbench: %s: diverged: %s\n", name.c_str(), r.summary.diverged_reason.c_str());
-    rows.push_back(r.summary);
-  }
+  // each solver in a worker process, one after the other (ikb/runner/isolation.hpp): one that
+  // crashes, exits or hangs is reported and the others are published
+  std::vector<ikb::Summary> rows(sc.solvers.size());
+  std::size_t failures = 0;
+  ikb::run_isolated(
+      sc.solvers.size(), ikb::IsolationOptions{1, o.limits.case_timeout_s, o.limits.step_timeout_s},
+      [&](std::size_t i) {
+        const std::string& name = sc.solvers[i];
+        const ikb::RunResult r = ikb::run(sc, model, name, ikb::progress_hook(sc, name));
+        ikb::write_run(pub.path(), r);  // one trace in memory at a time
+        if (!r.summary.diverged_reason.empty())
+          std::fprintf(stderr, "ikbench: %s: diverged: %s\n", name.c_str(), r.summary.diverged_reason.c_str());
+        return ikb::encode_summary(r.summary);
+      },
+      [&](std::size_t i, const std::string& reason) {
+        ++failures;
+        std::fprintf(stderr, "ikbench: %s: %s; no results for it\n", sc.solvers[i].c_str(), reason.c_str());
+        std::error_code ec;
+        std::filesystem::remove_all(pub.path() / sc.solvers[i], ec);  // what it half wrote
+        ikb::Summary& s = rows[i];
+        s.solver = sc.solvers[i];
+        s.trajectory = sc.task == ikb::Task::pose_reaching ? std::string(ikb::kPoseReaching) : sc.trajectory_type;
+        s.status = "failed";
+        s.values.assign(ikb::metric_table().size(), NAN);
+      },
+      [&](std::size_t i, const std::string& bytes) {
+        if (!bytes.empty()) rows[i] = ikb::decode_summary(bytes);
+      });
   pub.commit();
+  if (failures)
+    std::fprintf(stderr, "ikbench: warning: %zu of %zu solver(s) failed (status failed below); the others are in "
+                 "%s/\n", failures, sc.solvers.size(), out.string().c_str());
   if (sc.task == ikb::Task::pose_reaching) {
     const ikb::PoseReachingSettings& p = sc.pose_reaching;
     std::printf("scenario %s (%s): pose reaching, %d queries (seed %llu), tolerance %g m, %g rad (%s), time limit "
@@ -172,6 +198,7 @@ int main(int argc, char** argv) {
                       "Solver to run (repeatable); default: the scenario's `solvers` list. "
                       "See `ikbench list`");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scenario name>)");
+  ikb::cli::add_case_limit_options(*run_cmd, run.limits);
 
   RenderCliOptions render;
   auto* render_cmd = app.add_subcommand(
@@ -217,12 +244,15 @@ int main(int argc, char** argv) {
   ikb::cli::CheckSolverOptions check;
   auto* check_cmd = app.add_subcommand(
       "check-solver", "Run the solver contract (task met, bounds, singular J, determinism, heap "
-                      "allocations, KKT vs qp-exact, time per step beside dls and qp-exact) on one "
-                      "solver and print the table; exit 0 if every check passes, 1 if one fails");
+                      "allocations, KKT vs qp-exact; then a timed loop whose every call is checked for its "
+                      "output, allocations, the FP environment and the control period) on one solver, each "
+                      "part in a worker process (a crash, exit or hang fails that part), and print the "
+                      "table; exit 0 if every check passes, 1 if one fails");
   check_cmd->add_option("solver", check.solver, "Solver name (see `ikbench list`)")->required();
   check_cmd->add_option("--scenario", check.scenario,
                         "Take the solver's parameters (solver_params:) and the 7-joint arm from this scenario "
                         "(default: declared defaults, the KUKA LWR)");
+  ikb::cli::add_case_limit_options(*check_cmd, check.limits);
 
   std::vector<std::string> plugins;
   for (auto* sub : {run_cmd, sweeps.sweep, report_cmd, render_cmd, list_cmd, check_cmd, benches.bench, benches.place})

@@ -34,8 +34,9 @@ int slurm_sweep(const SweepCliOptions& o, const Sweep& sweep) {
   plan.jobs = o.jobs;
   plan.plugins = o.plugins;
   const std::string file = shell_quoted(fs::absolute(o.file).lexically_normal().string());
-  plan.task = [file](const std::string& shard, const std::string& jobs, const std::string& out) {
-    return "sweep " + file + " --shard " + shard + " --jobs " + jobs + " --out " + out;
+  plan.task = [file, limits = case_limit_arguments(o.limits)](const std::string& shard, const std::string& jobs,
+                                                            const std::string& out) {
+    return "sweep " + file + " --shard " + shard + " --jobs " + jobs + " --out " + out + limits;
   };
   plan.final = [dir = plan.dir](std::size_t, const std::vector<std::string>& shards) {
     std::string merge = "merge";
@@ -58,6 +59,8 @@ int sweep_command(const SweepCliOptions& o) {
   ro.shard = shard;
   ro.fresh = o.fresh;
   ro.retry_failed = o.retry_failed;
+  ro.case_timeout_s = o.limits.case_timeout_s;
+  ro.step_timeout_s = o.limits.step_timeout_s;
   const SweepReport r = run_sweep_in(sweep, out, ro);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("sweep %s (%s): %zu grid points, %zu distinct cases", sweep.name.c_str(), sweep.scenario_file.c_str(),
@@ -88,18 +91,20 @@ SweepCommands add_sweep_commands(CLI::App& app) {
   SweepCommands c;
   SweepCliOptions& s = *c.sweep_options;
   c.sweep = app.add_subcommand(
-      "sweep", "Run a scenario over the Cartesian product of parameter grids (a sweep file) on several "
-               "threads; each case is written to DIR/cases/<id>.case as it finishes, a rerun skips the cases "
+      "sweep", "Run a scenario over the Cartesian product of parameter grids (a sweep file) in several "
+               "worker processes (a case that crashes, exits or hangs fails alone, with the reason); each case is written to DIR/cases/<id>.case as it finishes, a rerun skips the cases "
                "already there, and DIR/sweep.csv (identical for any --jobs, shards or interruptions) and "
                "DIR/sweep_timing.csv are assembled at the end");
   c.sweep->add_option("file", s.file, "Sweep YAML file (e.g. scenarios/sweep_k.yaml)")->required();
-  c.sweep->add_option("--jobs", s.jobs, "Worker threads (default: the number of cores)")->check(CLI::Range(1u, 1024u));
+  c.sweep->add_option("--jobs", s.jobs, "Worker processes (default: the number of cores)")->check(CLI::Range(1u, 1024u));
   c.sweep->add_option("--out", s.out, "Output folder (default: out/<sweep name>)");
   c.sweep->add_option("--shard", s.shard,
                       "Run only shard I of N (I/N, 0 <= I < N; a deterministic split balanced by expected "
                       "cost); merge the shards' folders with `ikbench merge`");
   c.sweep->add_flag("--fresh", s.fresh, "Start over: remove the folder's case files first (default: resume)");
-  c.sweep->add_flag("--retry-failed", s.retry_failed, "Run the cases that failed in an earlier run again");
+  c.sweep->add_flag("--retry-failed", s.retry_failed,
+                    "Run the cases that failed in an earlier run again (crashes and time-outs included)");
+  add_case_limit_options(*c.sweep, s.limits);
   add_slurm_options(*c.sweep, s.slurm, "sweep");
 
   MergeCliOptions& m = *c.merge_options;

@@ -3,6 +3,7 @@
 // slurm_script.hpp). main.cpp adds them and dispatches to them.
 #include <CLI/CLI.hpp>
 
+#include "case_limits.hpp"
 #include "slurm_script.hpp"
 
 #include <memory>
@@ -15,6 +16,7 @@ struct SweepCliOptions {
   std::string file, out, shard = "0/1";
   unsigned jobs = 0;
   bool fresh = false, retry_failed = false;
+  CaseLimits limits;
   SlurmOptions slurm;
   std::vector<std::string> plugins;  // --plugin PATH of the command, passed on to the Slurm tasks
 };

@@ -3,6 +3,7 @@
 add_library(ikb_runner
   src/case_id.cpp
   src/case_record.cpp
+  src/isolation.cpp
   src/metrics.cpp
   src/progress.cpp
   src/publish.cpp

@@ -21,6 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 IKB = None
+FAULTY = None
 
 
 def scenario(d, duration, solvers):
@@ -282,13 +283,75 @@ def t_sigterm_report(d):
     interrupt_fresh(d, ["report", "--jobs", "1"], signal.SIGTERM, name="rep", delay=1.0)
 
 
+# ---- solvers that crash, exit, hang or change the FP environment (tests/plugins/faulty_plugin.cpp)
+
+GOOD = ["dls", "qp-pdnn", "pinv"]
+BAD = {"fault-segv": "crashed: SIGSEGV in solve at step 2000", "fault-exit": "exited with status 0 in solve at step 2000",
+       "fault-hang": "timeout: one solve ran longer than 1 s", "fault-throw": "not a std::exception",
+       "fault-fpmode": None}  # fpmode runs to the end: its case is ok, the cases after it must not change
+
+
+def good_rows(csv_text):
+    return [l for l in csv_text.splitlines()[1:] if l.split(",")[0] in GOOD]
+
+
+def t_faulty_plugin_sweep(d):
+    """Each study completes; the other cases are published, byte-identical to a run without the bad solvers."""
+    check(FAULTY, "no --faulty plug-in")
+    clean = d / "clean.yaml"
+    clean.write_text(f"scenario: {ROOT}/scenarios/figure8.yaml\nduration: 3\ngrid:\n  solver: [{', '.join(GOOD)}]\n")
+    bad = d / "bad.yaml"  # every good solver after a bad one, so that a worker reused after fpmode runs them
+    order = ["fault-fpmode", "dls", "fault-segv", "qp-pdnn", "fault-exit", "fault-hang", "pinv", "fault-throw"]
+    bad.write_text(f"scenario: {ROOT}/scenarios/figure8.yaml\nduration: 3\ngrid:\n  solver: [{', '.join(order)}]\n")
+    r = subprocess.run([IKB, "sweep", str(clean), "--out", "clean", "--jobs", "1"], cwd=d, capture_output=True, text=True)
+    check(r.returncode == 0, r.stderr[-400:])
+    want = good_rows((d / "clean" / "sweep.csv").read_text())
+    for jobs in ("1", "2"):
+        out = f"bad{jobs}"
+        r = subprocess.run([IKB, "sweep", str(bad), "--plugin", FAULTY, "--out", out, "--jobs", jobs, "--step-timeout", "1"],
+                           cwd=d, capture_output=True, text=True, timeout=120)
+        check(r.returncode == 0, f"--jobs {jobs}: exit {r.returncode}: {r.stderr[-400:]}")
+        got = good_rows((d / out / "sweep.csv").read_text())
+        check(got == want, f"--jobs {jobs}: the good solvers' rows differ from a run without the bad ones")
+        failed = (d / out / "failed.csv").read_text()
+        for solver, words in BAD.items():
+            if words:
+                check(solver in failed and words in failed, f"--jobs {jobs}: failed.csv lacks {solver}: {words}: {failed}")
+        check("fault-fpmode" not in failed, f"--jobs {jobs}: fault-fpmode's case should complete")
+        # a plain resume keeps the recorded crashes; --retry-failed runs them again (and they fail again)
+        r = subprocess.run([IKB, "sweep", str(bad), "--plugin", FAULTY, "--out", out, "--jobs", jobs], cwd=d,
+                           capture_output=True, text=True, timeout=120)
+        check(r.returncode == 0 and "failed before: --retry-failed" in r.stderr, f"resume: {r.stderr[-300:]}")
+
+
+def t_faulty_plugin_run(d):
+    """`run` with a crashing solver publishes the others, identical to a run without it."""
+    check(FAULTY, "no --faulty plug-in")
+    s = scenario(d, 3, GOOD)
+    r = subprocess.run([IKB, "run", s, "--out", "clean"] + sum([["--solver", g] for g in GOOD], []), cwd=d,
+                       capture_output=True, text=True)
+    check(r.returncode == 0, r.stderr[-300:])
+    solvers = ["fault-fpmode", "dls", "fault-segv", "qp-pdnn", "fault-exit", "pinv"]
+    r = subprocess.run([IKB, "run", s, "--plugin", FAULTY, "--out", "bad"] + sum([["--solver", g] for g in solvers], []),
+                       cwd=d, capture_output=True, text=True, timeout=120)
+    check(r.returncode == 0, f"exit {r.returncode}: {r.stderr[-300:]}")
+    check("fault-segv: crashed: SIGSEGV" in r.stderr and "fault-exit: exited with status 0" in r.stderr, r.stderr[-400:])
+    names = sorted(p.name for p in (d / "bad").iterdir() if not p.name.startswith("."))
+    check(names == sorted(["fault-fpmode"] + GOOD), f"published: {names}")
+    for g in GOOD:
+        check((d / "bad" / g / "trace.csv").read_bytes() == (d / "clean" / g / "trace.csv").read_bytes(),
+              f"{g}: trace differs from a run without the bad solvers")
+
+
 def main():
-    global IKB
+    global IKB, FAULTY
     ap = argparse.ArgumentParser()
     ap.add_argument("--ikbench", required=True)
+    ap.add_argument("--faulty", help="tests/plugins/faulty_plugin.cpp built")
     ap.add_argument("--only")
     a = ap.parse_args()
     IKB = str(Path(a.ikbench).resolve())
+    FAULTY = str(Path(a.faulty).resolve()) if a.faulty else None
     tests = [(n, f) for n, f in globals().items() if n.startswith("t_") and (not a.only or a.only in n)]
     failed = 0
     with tempfile.TemporaryDirectory(prefix="ikb-faults-") as tmp:

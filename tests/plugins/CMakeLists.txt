@@ -16,5 +16,11 @@ target_compile_definitions(ikb_plugin_no_entry PRIVATE IKB_TEST_NO_ENTRY)
 add_test(NAME plugins.check_solver COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plugin_test.py
   --ikbench $<TARGET_FILE:ikbench> --source ${IKB_SOURCE_DIR}
   --broken $<TARGET_FILE:ikb_plugin_broken> --wrong-version $<TARGET_FILE:ikb_plugin_wrong_version>
-  --no-entry $<TARGET_FILE:ikb_plugin_no_entry> --position $<TARGET_FILE:ikb_plugin_position>)
+  --no-entry $<TARGET_FILE:ikb_plugin_no_entry> --position $<TARGET_FILE:ikb_plugin_position>
+  --faulty $<TARGET_FILE:ikb_plugin_faulty>)
 set_tests_properties(plugins.check_solver PROPERTIES LABELS plugins TIMEOUT 600)
+# Solvers that crash, abort, throw, exit, hang, change the FP environment, are slow, or break the
+# contract rarely: the fault tests and the check-solver tests.
+add_library(ikb_plugin_faulty MODULE faulty_plugin.cpp)
+target_link_libraries(ikb_plugin_faulty PRIVATE ikb::plugin ikb::options)
+set_target_properties(ikb_plugin_faulty PROPERTIES PREFIX "")

@@ -6,12 +6,11 @@
 //   broken-bounds  says it honours ξ± (takes_bounds) but ignores them;
 //   broken-alloc   allocates a scratch buffer on the heap in every step;
 //   broken-nan     returns NaN where J loses rank instead of a bounded θ̇.
-#include <Eigen/SVD>
-
 #include <limits>
 #include <memory>
 
 #include "ikb/solvers/plugin.hpp"
+#include "min_norm.hpp"
 
 #if !defined(IKB_TEST_WRONG_VERSION) && !defined(IKB_TEST_NO_ENTRY)  // the refused ones: no solver
 namespace {
@@ -23,15 +22,12 @@ class Broken final : public ikb::Solver {
   Broken(Breaks b, double scale) : breaks_(b), scale_(scale) {}
   std::string_view name() const override { return "broken"; }
   ikb::StepResult solve(const ikb::Problem& p, ikb::JointVec& qdot) override {
-    Eigen::JacobiSVD<ikb::TaskJacobian> svd(p.J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    svd.setThreshold(1e-6);
-    const auto& s = svd.singularValues();
-    if (breaks_ == Breaks::nan && s(s.size() - 1) < 1e-6 * s(0)) {
+    const bool singular = ikb_test::min_norm(p, qdot, scale_);
+    if (breaks_ == Breaks::nan && singular) {
       qdot.setConstant(p.dof(), std::numeric_limits<double>::quiet_NaN());
       return {ikb::Status::ok, 1};  // and not even reported as diverged
     }
     if (breaks_ == Breaks::alloc) scratch_ = std::make_unique<double[]>(static_cast<std::size_t>(p.dof()));
-    qdot = scale_ * svd.solve(p.rdot);
     return {ikb::Status::ok, 1};
   }
 

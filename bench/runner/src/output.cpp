@@ -46,7 +46,7 @@ void append_json(std::string& out, const char* key, const std::string& v, bool e
 }
 
 [[noreturn]] void io_error(const fs::path& file, const std::string& what) {
-  throw InputError(file.string() + ": " + what);
+  throw OutputError(file.string() + ": " + what);
 }
 
 }  // namespace

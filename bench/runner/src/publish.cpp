@@ -1,4 +1,6 @@
 #include "ikb/runner/publish.hpp"
+
+#include "ikb/runner/isolation.hpp"
 #include "ikb/runner/output.hpp"
 
 #include <fcntl.h>
@@ -58,6 +60,7 @@ void remove_tree_at(int dir_fd, const char* name, int depth) {
 }
 
 extern "C" void on_signal(int sig) {
+  kill_case_workers();  // first: a worker still writing into a folder would recreate it
   for (int i = 0; i < kSlots; ++i)
     if (g_used[i].load()) remove_tree_at(AT_FDCWD, g_paths[i], 0);
   std::signal(sig, SIG_DFL);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ikb/core/case_probe.hpp"
 #include "ikb/runner/metrics.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/run_checks.hpp"
@@ -33,7 +34,9 @@ class RunRecorder {
   // the trace.
   bool solve(Solver& solver, const Problem& p, JointVec& out, double t) {
     const auto start = std::chrono::steady_clock::now();
+    probe_solve_begins(t, std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count());
     const StepResult step = solver.solve(p, out);
+    probe_solve_ends();
     const auto stop = std::chrono::steady_clock::now();
     ns_ = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count());
     status_ = step.status;

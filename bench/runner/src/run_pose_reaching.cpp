@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "ikb/core/case_probe.hpp"
 #include "ikb/runner/metrics.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/runner/run.hpp"
@@ -68,7 +69,9 @@ RunResult run_pose_reaching(const Scenario& sc, const RobotModel& model, const s
     query.seed_rng = query_seed(pr.seed, i);
     const auto start = PoseClock::now();
     query.deadline = start + limit;
+    probe_solve_begins(NAN, std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count());
     const PoseOutcome o = solver->solve(query, theta);
+    probe_solve_ends();
     const double seconds = std::chrono::duration<double>(PoseClock::now() - start).count();
 
     QuerySample s;

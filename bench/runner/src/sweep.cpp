@@ -485,27 +485,40 @@ SweepReport run_sweep_in(const Sweep& sweep, const fs::path& out, const SweepRun
                                     : "");
   Progress bar(todo.size(), o.progress, mine.size() - todo.size());
   std::size_t done = 0;
-  std::vector<CaseRecord> results(todo.size());
-  parallel_cases(
-      todo.size(), o.jobs,
+  // each case in a worker process (isolation.hpp): it writes its own case file; a crash, exit or
+  // time-out is written here, as the case's failure
+  run_isolated(
+      todo.size(), IsolationOptions{o.jobs, o.case_timeout_s, o.step_timeout_s},
       [&](std::size_t k) {
         const SweepCase& c = sweep.cases[todo[k]];
+        CaseRecord record;
         try {
           const RunResult r = run(c.scenario, *models.at(c.scenario.model), c.solver, {},
                                   sweep.traces ? TraceMode::keep : TraceMode::none);
           if (sweep.traces) dir.write_trace(c.id, r);
-          results[k] = record_of(c.id, r.summary);
+          record = record_of(c.id, r.summary);
+        } catch (const OutputError&) {
+          throw;  // the folder, not the case: the sweep stops (a resume reruns the case)
         } catch (const std::exception& e) {
-          results[k] = failed_record(c.id, c.scenario, c.solver, e.what());
+          record = failed_record(c.id, c.scenario, c.solver, e.what());
         }
-        dir.write_case(results[k]);
+        dir.write_case(record);
+        return std::string();
       },
-      [&](std::size_t k) {
+      [&](std::size_t k, const std::string& reason) {
+        const SweepCase& c = sweep.cases[todo[k]];
+        dir.write_case(failed_record(c.id, c.scenario, c.solver, reason));
+        std::fprintf(stderr, "sweep: case %s (%s): %s\n", c.id.c_str(), c.solver.c_str(), reason.c_str());
+      },
+      [&](std::size_t, const std::string&) {
         rep.ran += 1;
-        rep.failed_now += results[k].failed;
         bar.done(++done);
       });
-  for (auto& r : results) records[r.id] = std::move(r);
+  records = dir.read_cases();
+  for (const std::size_t i : todo) {
+    const auto it = records.find(sweep.cases[i].id);
+    rep.failed_now += it == records.end() || it->second.failed;
+  }
   if (o.shard.whole()) {
     const SweepTables t = sweep_tables(grid, records);
     write_tables(dir, t);

@@ -107,7 +107,7 @@ void SweepDir::write_case(const CaseRecord& r) const {
   write_file_atomic(tmp, case_file_text(r));
   std::error_code ec;
   fs::rename(tmp, dir_ / "cases" / (r.id + ".case"), ec);
-  if (ec) throw InputError((dir_ / "cases").string() + ": cannot write case " + r.id + ": " + ec.message());
+  if (ec) throw OutputError((dir_ / "cases").string() + ": cannot write case " + r.id + ": " + ec.message());
 }
 
 void SweepDir::write_trace(const std::string& id, const RunResult& run) const {
@@ -116,7 +116,7 @@ void SweepDir::write_trace(const std::string& id, const RunResult& run) const {
   std::error_code ec;
   fs::create_directories(dir_ / "traces", ec);
   fs::rename(tmp, dir_ / "traces" / (id + ".csv"), ec);
-  if (ec) throw InputError((dir_ / "traces").string() + ": cannot write the trace of case " + id + ": " + ec.message());
+  if (ec) throw OutputError((dir_ / "traces").string() + ": cannot write the trace of case " + id + ": " + ec.message());
 }
 
 void SweepDir::write_file(const std::string& name, const std::string& content) const {
@@ -124,7 +124,7 @@ void SweepDir::write_file(const std::string& name, const std::string& content) c
   write_file_atomic(tmp, content);
   std::error_code ec;
   fs::rename(tmp, dir_ / name, ec);
-  if (ec) throw InputError((dir_ / name).string() + ": cannot rename into place: " + ec.message());
+  if (ec) throw OutputError((dir_ / name).string() + ": cannot rename into place: " + ec.message());
 }
 
 void SweepDir::remove_file(const std::string& name) const {

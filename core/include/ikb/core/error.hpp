@@ -13,4 +13,11 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output file or folder that cannot be written (disk full, permissions): the command stops;
+// a sweep does not record it as its case's failure.
+class OutputError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 }  // namespace ikb

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ikb/runner/case_record.hpp"
+#include "ikb/runner/isolation.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/runner/scenario.hpp"
 #include "ikb/runner/shard.hpp"
@@ -104,8 +105,10 @@ struct SweepRunOptions {
   unsigned jobs = 0;
   Shard shard;                // the shard to run (whole by default)
   bool fresh = false;         // start over: remove the folder's cases first
-  bool retry_failed = false;  // run the cases that failed before again
+  bool retry_failed = false;  // run the cases that failed before again (crashes and time-outs too)
   bool progress = true;
+  double case_timeout_s = kDefaultCaseTimeout;  // isolation.hpp: a case's worker killed after this
+  double step_timeout_s = kDefaultStepTimeout;  // ... or after one solve this long
 };
 struct SweepReport {
   std::size_t grid_points = 0, unique_cases = 0, in_shard = 0;
@@ -113,8 +116,10 @@ struct SweepReport {
   std::size_t failed_cases = 0;  // grid points with a failed case in sweep.csv (whole sweeps)
   bool wrote_tables = false;     // sweep.csv & co. written (whole sweeps only)
 };
-// Runs the shard's cases that DIR does not hold yet, each written to DIR/cases/<id>.case as it
-// finishes (a failing case: its error, not an exception); then, for a whole sweep, writes
+// Runs the shard's cases that DIR does not hold yet, each in a worker process (isolation.hpp) and
+// written to DIR/cases/<id>.case as it finishes (a failing case: its error, not an exception; a
+// crash, exit or time-out of its worker: that, with where it happened); an output file that
+// cannot be written stops the sweep (OutputError). Then, for a whole sweep, writes
 // sweep.csv, sweep_timing.csv and failed.csv from the case files.
 SweepReport run_sweep_in(const Sweep& sweep, const std::filesystem::path& dir, const SweepRunOptions& options);
 
