@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 
 #include "data_dir.hpp"
 #include "ikb/contract/contract.hpp"
 #include "ikb/contract/position_contract.hpp"
 #include "ikb/core/error.hpp"
+#include "ikb/runner/isolation.hpp"
 #include "ikb/runner/plugins.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/runner/scenario.hpp"
@@ -17,16 +20,76 @@ namespace ikb::cli {
 
 namespace {
 
-// Prints the table and the verdict line; 0 pass, 1 fail.
+// The rows of a part, as bytes from its worker: per row four length-prefixed texts and the outcome.
+std::string encode_checks(const std::vector<contract::Check>& checks) {
+  std::string out;
+  auto text = [&](const std::string& t) {
+    const std::uint32_t n = static_cast<std::uint32_t>(t.size());
+    out.append(reinterpret_cast<const char*>(&n), sizeof n);
+    out += t;
+  };
+  for (const auto& c : checks) {
+    out += static_cast<char>(c.outcome);
+    text(c.name), text(c.figure), text(c.threshold);
+  }
+  return out;
+}
+
+std::vector<contract::Check> decode_checks(const std::string& bytes) {
+  std::vector<contract::Check> out;
+  std::size_t at = 0;
+  auto text = [&](std::string& t) {
+    std::uint32_t n = 0;
+    if (at + sizeof n > bytes.size()) throw InputError("check-solver: a part's result is cut short (internal)");
+    std::memcpy(&n, bytes.data() + at, sizeof n);
+    at += sizeof n;
+    if (n > bytes.size() - at) throw InputError("check-solver: a part's result is cut short (internal)");
+    t = bytes.substr(at, n);
+    at += n;
+  };
+  while (at < bytes.size()) {
+    contract::Check c;
+    c.outcome = static_cast<contract::Outcome>(bytes[at++]);
+    text(c.name), text(c.figure), text(c.threshold);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// Prints the table and the verdict line, with the task tolerance the solver's declared kind
+// gets and what it measured; 0 pass, 1 fail.
 int verdict(const std::string& name, const std::vector<contract::Check>& checks, std::chrono::steady_clock::time_point t0) {
   std::fputs(contract::contract_table(checks).c_str(), stdout);
-  std::string failed;
-  for (const auto& c : checks)
+  std::string failed, tolerance;
+  for (const auto& c : checks) {
     if (c.outcome == contract::Outcome::fail) failed += (failed.empty() ? "" : ", ") + c.name;
+    if (c.name.rfind("task (", 0) == 0 && c.outcome != contract::Outcome::skip)
+      tolerance += "; " + c.name + " " + c.figure + " against " + c.threshold;
+  }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (failed.empty()) std::printf("%s: pass (%.1f s)\n", name.c_str(), s);
-  else std::printf("%s: FAIL: %s (%.1f s)\n", name.c_str(), failed.c_str(), s);
+  if (failed.empty()) std::printf("%s: pass (%.1f s%s)\n", name.c_str(), s, tolerance.c_str());
+  else std::printf("%s: FAIL: %s (%.1f s%s)\n", name.c_str(), failed.c_str(), s, tolerance.c_str());
   return failed.empty() ? 0 : 1;
+}
+
+// The contract's parts, each in a worker process (ikb/runner/isolation.hpp): a part whose solver
+// crashes, exits or hangs fails with the reason, and the other parts still run.
+std::vector<contract::Check> isolated_contract(const contract::Subject& subject, contract::RobotProblems& robot,
+                                               double period_s, const CaseLimits& limits) {
+  const std::vector<contract::NamedCheck> parts = contract::contract_checks(period_s);
+  std::vector<std::vector<contract::Check>> rows(parts.size());
+  run_isolated(
+      parts.size(), IsolationOptions{1, limits.case_timeout_s, limits.step_timeout_s},
+      [&](std::size_t i) { return encode_checks(parts[i].run(subject, robot)); },
+      [&](std::size_t i, const std::string& reason) {
+        rows[i] = {{parts[i].name, contract::Outcome::fail, reason, "no crash, exit or time-out"}};
+      },
+      [&](std::size_t i, const std::string& bytes) {
+        if (!bytes.empty()) rows[i] = decode_checks(bytes);
+      });
+  std::vector<contract::Check> out;
+  for (auto& r : rows) out.insert(out.end(), r.begin(), r.end());
+  return out;
 }
 
 bool is_plugin(const std::string& name) {
@@ -53,7 +116,17 @@ int check_position_solver(const CheckSolverOptions& o, const PositionSolverEntry
   std::printf("check-solver %s (%s position solver): %s\n  %s; robot %s\n", entry.name.c_str(),
               is_plugin(entry.name) ? "plug-in" : "built-in", entry.description.c_str(),
               subject.params.describe().empty() ? "no parameters" : subject.params.describe().c_str(), shown.c_str());
-  return verdict(entry.name, contract::run_position_contract(subject, model, site), t0);
+  std::vector<contract::Check> checks;
+  run_isolated(
+      1, IsolationOptions{1, o.limits.case_timeout_s, o.limits.step_timeout_s},
+      [&](std::size_t) { return encode_checks(contract::run_position_contract(subject, model, site)); },
+      [&](std::size_t, const std::string& reason) {
+        checks = {{"position contract", contract::Outcome::fail, reason, "no crash, exit or time-out"}};
+      },
+      [&](std::size_t, const std::string& bytes) {
+        if (!bytes.empty()) checks = decode_checks(bytes);
+      });
+  return verdict(entry.name, checks, t0);
 }
 
 }  // namespace
@@ -68,8 +141,10 @@ int check_solver_command(const CheckSolverOptions& o) {
   std::string scene = (models / "scene.xml").string();
   contract::Subject subject = contract::default_subject(entry, {7, (models / "kuka_lwr.urdf").string()});
   std::string shown = scene;
+  double period = 1e-3;  // the paper scenario's control period
   if (!o.scenario.empty()) {
     const Scenario sc = load_scenario(o.scenario);
+    period = sc.dt;
     scene = sc.model;  // an MJCF path, or a URDF robot's model-cache key
     shown = sc.ee_link.empty() ? sc.model : sc.urdf + " (ee_link " + sc.ee_link + ")";
     subject.params = sc.params_for(entry);
@@ -83,7 +158,7 @@ int check_solver_command(const CheckSolverOptions& o) {
               entry.takes_bounds ? "honours xi+-" : "ignores xi+-", entry.solves_qp ? ", solves the QP" : "",
               subject.params.describe().empty() ? "no parameters" : subject.params.describe().c_str(),
               shown.c_str());
-  return verdict(entry.name, contract::run_contract(subject, robot), t0);
+  return verdict(entry.name, isolated_contract(subject, robot, period, o.limits), t0);
 }
 
 }  // namespace ikb::cli

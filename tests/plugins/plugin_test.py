@@ -16,7 +16,7 @@ import sys
 import tempfile
 
 ap = argparse.ArgumentParser()
-for a in ("--ikbench", "--source", "--broken", "--wrong-version", "--no-entry", "--position"):
+for a in ("--ikbench", "--source", "--broken", "--wrong-version", "--no-entry", "--position", "--faulty"):
     ap.add_argument(a, required=True)
 args = ap.parse_args()
 failures, passes = [], []
@@ -42,16 +42,37 @@ def table(stdout):
 
 
 CHECKS = ["task (position)", "task (pose)", "bounds", "singular J", "determinism, reset()",
-          "heap allocations", "KKT vs qp-exact", "time per step"]
-BREAKS = {"broken-bounds": "bounds", "broken-alloc": "heap allocations", "broken-nan": "singular J"}
+          "heap allocations", "KKT vs qp-exact", "output on every call", "heap allocations, every call",
+          "FP environment", "time per call", "time per step"]
+BREAKS = {"broken-bounds": ["bounds"], "broken-alloc": ["heap allocations", "heap allocations, every call"],
+          "broken-nan": ["singular J"]}
 for solver, broken in BREAKS.items():
     r = ikbench("check-solver", solver, "--plugin", args.broken)
     rows = table(r.stdout)
     expect(r.returncode == 1, "%s: check-solver exits 1 (got %d; %s)" % (solver, r.returncode, r.stderr.strip()))
     expect(sorted(rows) == sorted(CHECKS), "%s: the table has every check (%s)" % (solver, sorted(rows)))
     failed = sorted(k for k, v in rows.items() if v == "FAIL")
-    expect(failed == [broken], "%s: fails exactly '%s' (failed: %s)" % (solver, broken, failed))
-    expect(("FAIL: " + broken) in r.stdout, "%s: the last line names the failed check" % solver)
+    expect(failed == sorted(broken), "%s: fails exactly %s (failed: %s)" % (solver, broken, failed))
+    expect(("FAIL: " + ", ".join(broken)) in r.stdout, "%s: the last line names the failed check" % solver)
+    expect("against" in r.stdout.splitlines()[-1], "%s: the verdict line gives the task tolerance" % solver)
+
+# Faults a real plug-in can have (tests/plugins/faulty_plugin.cpp): a crash, an exit, a hang fail
+# the part they happen in, named, and the other parts still run; what is rare (one NaN in 500
+# calls, one allocation in 64) or global (the FP environment) fails its every-call check.
+FAULTS = {"fault-segv": ("timed loop", "crashed: SIGSEGV in solve at step 2000"),
+          "fault-abort": ("timed loop", "crashed: SIGABRT in solve at step 2000"),
+          "fault-exit": ("timed loop", "exited with status 0 in solve at step 2000"),
+          "fault-throw": ("timed loop", "threw an exception that is not a std::exception in solve at step 2000"),
+          "fault-hang": ("timed loop", "timeout: one solve ran longer than 1 s"),
+          "fault-rarenan": ("output on every call", "first: call 250"),
+          "fault-rarealloc": ("heap allocations, every call", "78 in 5000 timed calls"),
+          "fault-fpmode": ("FP environment", "rounding mode upward, flush-to-zero on, denormals-are-zero on")}
+for solver, (part, words) in FAULTS.items():
+    r = ikbench("check-solver", solver, "--plugin", args.faulty, "--step-timeout", "1")
+    rows = table(r.stdout)
+    expect(r.returncode == 1, "%s: check-solver exits 1 (got %d; %s)" % (solver, r.returncode, r.stderr.strip()[-300:]))
+    expect(rows.get(part) == "FAIL" and words in r.stdout, "%s: '%s' fails with '%s' (%s)" % (solver, part, words, r.stdout[-600:]))
+    expect(rows.get("task (position)") == "pass", "%s: the parts before it still ran and passed" % solver)
 
 # The same binary passes a built-in solver (exit 0), beside the plug-in.
 r = ikbench("check-solver", "dls", "--plugin", args.broken)

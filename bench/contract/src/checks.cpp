@@ -13,7 +13,6 @@
 #include "ikb/solvers/qp_exact.hpp"
 
 namespace ikb::contract {
-namespace {
 
 std::string fmt(const char* f, double a) {
   char buf[96];
@@ -24,6 +23,8 @@ std::string fmt(const char* f, double a) {
 Check make(std::string name, bool ok, std::string figure, std::string threshold) {
   return {std::move(name), ok ? Outcome::pass : Outcome::fail, std::move(figure), std::move(threshold)};
 }
+
+namespace {
 
 bool bit_equal(const JointVec& a, const JointVec& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;

@@ -13,10 +13,6 @@ namespace {
 
 constexpr int kQueries = 200;
 
-Check make(std::string name, bool ok, std::string figure, std::string threshold) {
-  return {std::move(name), ok ? Outcome::pass : Outcome::fail, std::move(figure), std::move(threshold)};
-}
-
 std::string text(const char* f, double a, double b = 0) {
   char buf[128];
   std::snprintf(buf, sizeof buf, f, a, b);

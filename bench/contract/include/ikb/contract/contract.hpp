@@ -4,11 +4,15 @@
 // runs them on one and prints the table: one code for both. Problems are made from the paper's
 // 7-joint KUKA LWR's own kinematics (MuJoCo; another robot's with check-solver --scenario), seeded,
 // so every figure is reproducible.
+#include <cmath>
+#include <functional>
 #include <memory>
+#include <type_traits>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "ikb/core/case_probe.hpp"
 #include "ikb/core/param_spec.hpp"
 #include "ikb/sim/robot_data.hpp"
 #include "ikb/sim/robot_model.hpp"
@@ -28,12 +32,35 @@ struct Check {
 // The solver under test: its entry (a SolverEntry, or a PositionSolverEntry for the position
 // contract), checked parameter values and robot facts. make() builds a fresh instance (the
 // determinism checks compare two).
+// The solver as the checks call it: each solve marked in the process's CaseProbe
+// (ikb/core/case_probe.hpp), so that a crash under `check-solver` names its call.
+class ProbedSolver final : public Solver {
+ public:
+  explicit ProbedSolver(std::unique_ptr<Solver> inner) : inner_(std::move(inner)) {}
+  std::string_view name() const override { return inner_->name(); }
+  StepResult solve(const Problem& p, JointVec& qdot) override {
+    probe_solve_begins_now(NAN);
+    const StepResult r = inner_->solve(p, qdot);
+    probe_solve_ends();
+    return r;
+  }
+  void reset() override { inner_->reset(); }
+
+ private:
+  std::unique_ptr<Solver> inner_;
+};
+
 template <class Entry>
 struct SubjectOf {
   const Entry* entry = nullptr;
   ParamSet params;
   SolverContext context;
-  auto make() const { return entry->make(params, context); }
+  auto make() const {
+    if constexpr (std::is_same_v<Entry, SolverEntry>)
+      return std::unique_ptr<Solver>(std::make_unique<ProbedSolver>(entry->make(params, context)));
+    else
+      return entry->make(params, context);
+  }
 };
 using Subject = SubjectOf<SolverEntry>;
 // The entry with its declared defaults (the scenario loader's ParamSet for an empty section).
@@ -107,14 +134,38 @@ Check kkt(const Subject& s, RobotProblems& robot);
 
 struct StepTiming {
   std::string solver;
-  double median_ns = 0, p99_ns = 0;
+  double median_ns = 0, p99_ns = 0, max_ns = 0;
+};
+// What the subject did on each call of the timed loop (every call looked at).
+struct CallAudit {
+  std::size_t calls = 0, allocations = 0;
+  std::size_t bad_output = 0, first_bad = 0;  // calls whose θ̇ is not n finite values; the first (1-based)
+  std::size_t fp_changed = 0, first_fp = 0;   // calls that left the FP environment changed
+  std::string fp_what;                        // how the first one changed it
 };
 // Wall time per solve() on a 1000-step smooth joint path, the subject, dls and qp-exact in
-// turns of the same loop (`rounds` passes each): median and p99.
-std::vector<StepTiming> step_times(const Subject& s, RobotProblems& robot, int rounds = 5);
+// turns of the same loop (`rounds` passes each; fewer once the subject has taken 2 s: a solver
+// far slower than the control period): median, p99 and max. `audit`: the subject's
+// every call (allocations, output, the FP environment: restored after a call changes it).
+std::vector<StepTiming> step_times(const Subject& s, RobotProblems& robot, int rounds = 5, CallAudit* audit = nullptr);
+// The timed loop's rows: output on every call, heap allocations on every call, FP environment
+// (each: fail on one call), time per call (p99 below the control period), time per step (info).
+std::vector<Check> every_call_checks(const Subject& s, RobotProblems& robot, double period_s);
 
-// Every check in table order, then the timing row (outcome info).
-std::vector<Check> run_contract(const Subject& s, RobotProblems& robot);
+// The contract as named parts (check-solver runs each in its own worker process, so that a
+// crash names its part): table order, one or more rows each.
+struct NamedCheck {
+  std::string name;
+  std::function<std::vector<Check>(const Subject&, RobotProblems&)> run;
+};
+std::vector<NamedCheck> contract_checks(double period_s = 1e-3);
+// Every part in table order. `period_s`: the control period the time per call is held to.
+std::vector<Check> run_contract(const Subject& s, RobotProblems& robot, double period_s = 1e-3);
+
+// A row that passes when `ok`; a figure from a printf format of one number.
+Check make(std::string name, bool ok, std::string figure, std::string threshold);
+std::string fmt(const char* format, double value);
+
 // The table check-solver prints: check, result, measured, threshold.
 std::string contract_table(const std::vector<Check>& checks);
 bool passed(const std::vector<Check>& checks);
