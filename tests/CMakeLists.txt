@@ -83,7 +83,7 @@ set_tests_properties(report.html PROPERTIES LABELS report TIMEOUT 900 SKIP_RETUR
 # Bad inputs (issue 12): every case of tests/bad_inputs/cases.tsv gives its exit code and message,
 # in one line, without a crash, a hang or anything half-written.
 add_test(NAME bad_inputs.table COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/tests/bad_inputs/run_cases.py
-  --ikbench $<TARGET_FILE:ikbench>)
+  --ikbench $<TARGET_FILE:ikbench> --faulty $<TARGET_FILE:ikb_plugin_faulty>)
 set_tests_properties(bad_inputs.table PROPERTIES LABELS bad_inputs TIMEOUT 900)
 # Every input that ever crashed the parsers, and the seed corpus, through the fuzz target.
 add_test(NAME fuzz.regressions COMMAND ikb_fuzz_replay ${IKB_SOURCE_DIR}/tests/fuzz/regressions

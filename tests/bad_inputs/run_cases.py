@@ -9,7 +9,10 @@ cases.tsv: one case a line, tab-separated:  id  command  exit  fragment  [file=c
             (a name ending in / is an empty folder)
 Substitutions in commands and contents: {d} the case's folder, {S} the repository's scenarios/,
 {M} its models/, {base} "extends: {S}/figure8.yaml" (the paper's scenario, as a base to override),
-{V} the binary's version (ikbench --version).
+{V} the binary's version (ikbench --version), {F} the faulty test plug-in (--faulty: solvers that
+crash, exit, hang, ...), {case:ID:SOLVER} a valid case file of that id (ikbench-case 2: the field
+counts of `ikbench schema`, its FNV-1a checksum), {case-edited:ID:SOLVER} the same with a number
+changed after the checksum was taken.
 
 Every case must also: finish within 30 s (else: a hang); not die of a signal; with exit 2, print
 exactly one line "ikbench: error: ..."; with a non-zero exit, leave the case folder as it was
@@ -17,7 +20,9 @@ exactly one line "ikbench: error: ..."; with a non-zero exit, leave the case fol
 working folder). Exit status: the number of failing cases (0: all pass).
 """
 import argparse
+import json
 import os
+import re
 import shlex
 import subprocess
 import sys
@@ -26,12 +31,31 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 VERSION = ""
+FAULTY = ""
+FIELDS = (0, 0)  # a case file's row and timing fields (from ikbench schema)
+
+
+def fnv1a64(data):
+    h = 0xcbf29ce484222325
+    for b in data:
+        h = ((h ^ b) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def case_file(cid, solver, edited=False):
+    row = ",".join([solver] + ["x"] * (FIELDS[0] - 1))
+    timing = ",".join([solver] + [""] * (FIELDS[1] - 1))
+    body = (f"ikbench-case 2\nid {cid}\nversion {VERSION}\nresult done\nfields {FIELDS[0]} {FIELDS[1]}\n"
+            f"row {row}\ntiming {timing}\n")
+    text = body + "checksum %016x\n" % fnv1a64(body.encode())
+    return text.replace(",x,", ",1.5,", 1) if edited else text
 
 
 def expand(text, d):
     base = "extends: {S}/figure8.yaml"
+    text = re.sub(r"\{case(-edited)?:([0-9a-f]{16}):([a-z-]+)\}", lambda m: case_file(m.group(2), m.group(3), bool(m.group(1))), text)
     return (text.replace("{base}", base).replace("{d}", str(d)).replace("{S}", str(ROOT / "scenarios"))
-            .replace("{M}", str(ROOT / "models")).replace("{V}", VERSION))
+            .replace("{M}", str(ROOT / "models")).replace("{V}", VERSION).replace("{F}", FAULTY))
 
 
 def snapshot(d):
@@ -77,11 +101,17 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--ikbench", required=True)
     ap.add_argument("--cases", default=str(Path(__file__).with_name("cases.tsv")))
+    ap.add_argument("--faulty", default="", help="tests/plugins/faulty_plugin.cpp built ({F})")
     ap.add_argument("--only", help="run only the cases whose id contains this")
     a = ap.parse_args()
-    global VERSION
+    global VERSION, FAULTY, FIELDS
     VERSION = subprocess.run([str(Path(a.ikbench).resolve()), "--version"], capture_output=True,
                              text=True).stdout.split()[-1]
+    FAULTY = str(Path(a.faulty).resolve()) if a.faulty else ""
+    schema = json.loads(subprocess.run([str(Path(a.ikbench).resolve()), "schema"], capture_output=True, text=True).stdout)
+    metrics = schema["metrics"]
+    FIELDS = (len(schema["descriptors"]) + sum(not m["machine_dependent"] for m in metrics),
+              1 + sum(m["machine_dependent"] for m in metrics))
     cases = []
     for n, line in enumerate(Path(a.cases).read_text().splitlines(), 1):
         if not line.strip() or line.startswith("#"):

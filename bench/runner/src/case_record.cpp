@@ -6,12 +6,13 @@
 #include <system_error>
 
 #include "ikb/core/version.hpp"
+#include "ikb/runner/case_id.hpp"
 #include "ikb/runner/metrics.hpp"
 
 namespace ikb {
 namespace {
 
-constexpr const char* kMagic = "ikbench-case 1";
+constexpr const char* kMagic = "ikbench-case 2";
 
 // The descriptors of a run (solver, scenario, trajectory, k, period_s, dt, duration, status,
 // diverged_reason), as in summary.json.
@@ -114,19 +115,44 @@ CaseRecord failed_record(const std::string& id, const Scenario& sc, const std::s
   return r;
 }
 
+namespace {
+
+// Fields of a CSV line (commas outside quotes, + 1).
+std::size_t csv_field_count(const std::string& line) {
+  std::size_t n = 1;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
 std::string case_file_text(const CaseRecord& r) {
   std::string out = std::string(kMagic) + "\nid " + r.id + "\nversion " + kVersion + "\nresult " +
-                    (r.failed ? "failed" : "done") + "\nrow " + r.row + "\ntiming " + r.timing + "\n";
+                    (r.failed ? "failed" : "done") + "\nfields " + std::to_string(csv_field_count(r.row)) + " " +
+                    std::to_string(csv_field_count(r.timing)) + "\nrow " + r.row + "\ntiming " + r.timing + "\n";
   if (r.failed) out += "error " + one_line(r.error) + "\n";
-  return out;
+  return out + "checksum " + hex16(fnv1a64(out)) + "\n";
 }
 
 bool parse_case_file(const std::string& text, CaseRecord& out, std::string& why) {
-  std::istringstream in(text);
+  // the checksum first: the last line covers every byte before it
+  const std::size_t last = text.rfind("\nchecksum ");
+  if (text.rfind(kMagic, 0) != 0) return why = "not an ikbench case file of this version (first line is not '" +
+                                               std::string(kMagic) + "')", false;
+  if (last == std::string::npos || text.back() != '\n' || text.find('\n', last + 1) != text.size() - 1)
+    return why = "damaged: no checksum line at its end (cut short, or edited)", false;
+  const std::string body = text.substr(0, last + 1), sum = text.substr(last + 10, text.size() - last - 11);
+  if (sum != hex16(fnv1a64(body))) return why = "damaged: its checksum does not match its contents (edited?)", false;
+  std::istringstream in(body);
   std::string line;
-  if (!std::getline(in, line) || line != kMagic) return why = "not an ikbench case file", false;
+  std::getline(in, line);
   CaseRecord r;
   bool have_id = false, have_result = false, have_row = false, have_timing = false;
+  std::size_t row_fields = 0, timing_fields = 0;
   while (std::getline(in, line)) {
     const auto sp = line.find(' ');
     const std::string key = line.substr(0, sp), value = sp == std::string::npos ? "" : line.substr(sp + 1);
@@ -136,12 +162,22 @@ bool parse_case_file(const std::string& text, CaseRecord& out, std::string& why)
     } else if (key == "result") {
       if (value != "done" && value != "failed") return why = "result: '" + value + "'", false;
       r.failed = value == "failed", have_result = true;
+    } else if (key == "fields") {
+      std::istringstream f(value);
+      f >> row_fields >> timing_fields;
     } else if (key == "row") r.row = value, have_row = true;
     else if (key == "timing") r.timing = value, have_timing = true;
     else if (key == "error") r.error = value;
     else return why = "unknown line '" + key + "'", false;
   }
   if (!have_id || !have_result || !have_row || !have_timing) return why = "incomplete", false;
+  const std::size_t want_row = csv_field_count(result_columns()), want_timing = csv_field_count(timing_columns());  // solver + the metrics
+  if (row_fields != want_row || csv_field_count(r.row) != want_row)
+    return why = "row: " + std::to_string(csv_field_count(r.row)) + " fields, sweep.csv has " +
+                 std::to_string(want_row) + " after the swept keys", false;
+  if (timing_fields != want_timing || csv_field_count(r.timing) != want_timing)
+    return why = "timing: " + std::to_string(csv_field_count(r.timing)) + " fields, expected " +
+                 std::to_string(want_timing), false;
   out = std::move(r);
   return true;
 }

@@ -7,6 +7,8 @@
 namespace ikb {
 
 StepHook progress_hook(const Scenario& sc, const std::string& solver) {
+  // pose reaching has queries, not steps: given a hook at all, run_pose_reaching prints its own
+  if (sc.task == Task::pose_reaching) return [](const StepView&) {};
   const double steps = (sc.approach_duration + sc.duration) / sc.dt;
   if (steps < static_cast<double>(kProgressSteps)) return {};
   using Clock = std::chrono::steady_clock;

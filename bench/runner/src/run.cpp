@@ -56,7 +56,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
 
 RunResult run(const Scenario& sc, const RobotModel& model, const std::string& solver,
               const StepHook& hook, TraceMode trace) {
-  if (sc.task == Task::pose_reaching) return run_pose_reaching(sc, model, solver, trace);
+  if (sc.task == Task::pose_reaching) return run_pose_reaching(sc, model, solver, trace, static_cast<bool>(hook));
   return sc.mode == Mode::dynamic ? run_dynamic(sc, model, solver, hook, trace)
                                   : run_kinematic(sc, model, solver, hook, trace);
 }

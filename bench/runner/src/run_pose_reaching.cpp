@@ -3,6 +3,7 @@
 // FK, whatever the solver claims.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "ikb/core/case_probe.hpp"
 #include "ikb/runner/metrics.hpp"
@@ -37,7 +38,9 @@ std::vector<Frame> pose_reaching_targets(const Scenario& sc, const SerialChain& 
 }  // namespace
 
 RunResult run_pose_reaching(const Scenario& sc, const RobotModel& model, const std::string& solver_name,
-                            TraceMode trace) {
+                            TraceMode trace, bool progress) {
+  const auto began = PoseClock::now();
+  auto last_line = began;
   const PoseReachingSettings& pr = sc.pose_reaching;
   const SerialChain chain = sim::model_chain(model, model.site_id(sc.site));
   const JointLimits& limits = model.limits();
@@ -97,6 +100,12 @@ RunResult run_pose_reaching(const Scenario& sc, const RobotModel& model, const s
                                 s.orientation_error, finite ? theta : JointVec::Constant(n, NAN)});
     // the next query's `previous` seed: this answer if it is a posture within the limits
     previous = finite ? JointVec(theta.cwiseMax(limits.lower).cwiseMin(limits.upper)) : mid;
+    if (progress && PoseClock::now() - last_line > std::chrono::seconds(5)) {
+      last_line = PoseClock::now();
+      const double elapsed = std::chrono::duration<double>(last_line - began).count(), done = (i + 1.0) / pr.samples;
+      std::fprintf(stderr, "run %s: %d of %d queries (%.0f %%), %.0f s elapsed, ETA %.0f s\n", solver_name.c_str(),
+                   i + 1, pr.samples, 100 * done, elapsed, elapsed * (1 - done) / done);
+    }
   }
 
   Summary& sum = result.summary;

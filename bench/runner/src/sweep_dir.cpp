@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <system_error>
 
@@ -82,7 +83,11 @@ SweepDir::SweepDir(const fs::path& dir, bool fresh) {
   scratch_ = std::make_unique<ScratchDir>(t / "cases" / (".tmp" + temp_suffix()));
 }
 
-std::map<std::string, CaseRecord> read_case_files(const fs::path& dir) {
+namespace {
+
+// Every DIR/cases/*.case; `bad(file, why)` for one that cannot be used.
+std::map<std::string, CaseRecord> scan_cases(const fs::path& dir,
+                                             const std::function<void(const fs::path&, const std::string&)>& bad) {
   std::map<std::string, CaseRecord> out;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir / "cases", ec)) {
@@ -90,9 +95,13 @@ std::map<std::string, CaseRecord> read_case_files(const fs::path& dir) {
     if (p.extension() != ".case") continue;
     CaseRecord r;
     std::string why;
-    if (!parse_case_file(read_file_text(p), r, why) || r.id != p.stem().string()) {
-      std::fprintf(stderr, "ikbench: note: %s: %s; the case counts as not done\n", p.c_str(),
-                   why.empty() ? "its id differs from its name" : why.c_str());
+    if (!e.is_regular_file(ec)) why = "not a file";
+    else if (!parse_case_file(read_file_text(p), r, why)) {
+    } else if (r.id != p.stem().string()) {
+      why = "its id (" + r.id + ") differs from its name";
+    }
+    if (!why.empty()) {
+      bad(p, why);
       continue;
     }
     out.emplace(r.id, std::move(r));
@@ -100,7 +109,21 @@ std::map<std::string, CaseRecord> read_case_files(const fs::path& dir) {
   return out;
 }
 
-std::map<std::string, CaseRecord> SweepDir::read_cases() const { return read_case_files(dir_); }
+}  // namespace
+
+std::map<std::string, CaseRecord> read_case_files(const fs::path& dir) {
+  return scan_cases(dir, [](const fs::path& p, const std::string& why) {
+    throw InputError(p.string() + ": " + why + "; rerun the sweep on its folder (the case is run again) or remove it");
+  });
+}
+
+std::map<std::string, CaseRecord> SweepDir::read_cases() const {
+  return scan_cases(dir_, [](const fs::path& p, const std::string& why) {
+    std::error_code ec;
+    fs::remove_all(p, ec);
+    std::fprintf(stderr, "ikbench: note: %s: %s; removed, the case is run again\n", p.c_str(), why.c_str());
+  });
+}
 
 void SweepDir::write_case(const CaseRecord& r) const {
   const fs::path tmp = scratch_->path() / (r.id + ".case");

@@ -113,11 +113,13 @@ RunResult run_dynamic(const Scenario& scenario, const RobotModel& model, const s
 // The pose-reaching benchmark (task: pose_reaching, run_pose_reaching.cpp): the query set of
 // scenario.pose_reaching (targets = FK of seeded uniform postures within the limits, the same for
 // every solver) solved by one position solver (or a velocity solver in the VelocityDriver), each
-// query timed and checked by FK. TraceMode::none keeps no queries.csv rows.
+// query timed and checked by FK. TraceMode::none keeps no queries.csv rows. `progress`: a line on
+// stderr every 5 s (queries done, elapsed, ETA).
 RunResult run_pose_reaching(const Scenario& scenario, const RobotModel& model, const std::string& solver,
-                            TraceMode trace = TraceMode::keep);
+                            TraceMode trace = TraceMode::keep, bool progress = false);
 
-// run_pose_reaching by scenario.task, else run_kinematic or run_dynamic by scenario.mode.
+// run_pose_reaching by scenario.task (with progress lines when a hook is given), else
+// run_kinematic or run_dynamic by scenario.mode.
 RunResult run(const Scenario& scenario, const RobotModel& model, const std::string& solver,
               const StepHook& hook = {}, TraceMode trace = TraceMode::keep);
 

@@ -32,7 +32,8 @@ class SweepDir {
   SweepDir& operator=(const SweepDir&) = delete;
 
   const std::filesystem::path& path() const { return dir_; }
-  // The parsed case files by id; an unreadable one is reported on stderr and left out (rerun).
+  // The parsed case files by id. One that cannot be used (damaged, edited, another version, not
+  // a file) is named on stderr, removed and left out: the sweep runs that case again.
   std::map<std::string, CaseRecord> read_cases() const;
   void write_case(const CaseRecord& record) const;
   void write_trace(const std::string& id, const RunResult& run) const;  // DIR/traces/<id>.csv
@@ -48,7 +49,8 @@ class SweepDir {
 
 // A file's bytes ("" if it cannot be read).
 std::string read_file_text(const std::filesystem::path& file);
-// DIR/cases/*.case of a folder, read without locking it (merge's inputs).
+// DIR/cases/*.case of a folder, read without locking it (merge's inputs, bench's scores). Throws
+// InputError naming the first case file that cannot be used, and why.
 std::map<std::string, CaseRecord> read_case_files(const std::filesystem::path& dir);
 
 }  // namespace ikb
