@@ -21,7 +21,7 @@ StepHook progress_hook(const Scenario& sc, const std::string& solver) {
   auto st = std::make_shared<State>(State{solver, -sc.approach_duration, sc.approach_duration + sc.duration,
                                           Clock::now(), Clock::now() - std::chrono::seconds(5)});
   return [st](const StepView& v) {
-    if ((++st->calls & 0x3fff) != 0) return;  // the clock every 16384 steps
+    if ((++st->calls & 0x3ff) != 0) return;  // the clock every 1024 steps
     const auto now = Clock::now();
     if (now - st->last < std::chrono::seconds(5)) return;
     st->last = now;
