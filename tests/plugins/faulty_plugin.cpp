@@ -6,6 +6,7 @@
 //   fault-throw   throws an int (not a std::exception);
 //   fault-exit    calls std::exit(0) (the process ends "successfully");
 //   fault-hang    spins for ever;
+//   fault-stall   returns θ̇ = 0 (stands still while its target moves: longest_stall_s);
 // and, from its first call,
 //   fault-fpmode  sets the rounding mode upward and flushes denormals (MXCSR), leaving them so;
 //   fault-slow    takes 10 ms per call;
@@ -24,7 +25,7 @@
 
 namespace {
 
-enum class Fault { segv, abort, throws, exits, hang, fpmode, slow, rarenan, rarealloc };
+enum class Fault { segv, abort, throws, exits, hang, stall, fpmode, slow, rarenan, rarealloc };
 
 class Faulty final : public ikb::Solver {
  public:
@@ -49,6 +50,9 @@ class Faulty final : public ikb::Solver {
         break;
       case Fault::hang:
         while (due) spin_ = spin_ + 1;
+        break;
+      case Fault::stall:
+        if (due) qdot.setZero(p.dof());
         break;
       case Fault::fpmode:
         std::fesetround(FE_UPWARD);
@@ -92,6 +96,7 @@ void register_faulty(ikb::PluginRegistry& r) {
   r.add(entry<Fault::throws>("fault-throw", "minimum-norm θ̇, then throws an int"));
   r.add(entry<Fault::exits>("fault-exit", "minimum-norm θ̇, then std::exit(0)"));
   r.add(entry<Fault::hang>("fault-hang", "minimum-norm θ̇, then spins for ever"));
+  r.add(entry<Fault::stall>("fault-stall", "minimum-norm θ̇, then θ̇ = 0 (stands still)"));
   r.add(entry<Fault::fpmode>("fault-fpmode", "minimum-norm θ̇ that sets the rounding mode and MXCSR flags"));
   r.add(entry<Fault::slow>("fault-slow", "minimum-norm θ̇ in 10 ms a call"));
   r.add(entry<Fault::rarenan>("fault-rarenan", "minimum-norm θ̇, NaN once in 500 calls"));

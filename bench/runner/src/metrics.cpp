@@ -87,7 +87,7 @@ double beyond_reach(const StepSample& s, const MetricContext& c) { return c.reac
 // ‖r − r_d‖, the max of beyond_reach, or the time (rows × Δt). NaN (mean, max) without such rows.
 class OverReach final : public MetricAccumulator {
  public:
-  enum What { mean_error, max_error, max_beyond, time };
+  enum What { mean_error, max_error, max_beyond, time, speed_ratio };
   OverReach(bool inside, What w, const MetricContext& c) : inside_(inside), w_(w), c_(c) {}
   void add(const StepSample& s) override {
     if (!main_phase(s) || !c_.reach.valid()) return;
@@ -95,7 +95,10 @@ class OverReach final : public MetricAccumulator {
     if ((beyond <= 0) != inside_) return;
     ++n_;
     sum_ += s.err;
-    max_ = std::max(max_, w_ == max_beyond ? beyond : s.err);
+    const double v = w_ == max_beyond    ? beyond
+                     : w_ == speed_ratio ? s.dq->cwiseAbs().cwiseQuotient(c_.limits.velocity).maxCoeff()
+                                         : s.err;
+    max_ = std::max(max_, v);
   }
   double value() const override {
     if (w_ == time) return static_cast<double>(n_) * c_.dt;
@@ -169,6 +172,30 @@ class PeakJointAcceleration final : public MetricAccumulator {
   JointVec previous_;
   bool have_ = false;
   double peak_ = 0;
+};
+
+// The longest run of consecutive rows of [0, T] where the arm stands still while its target
+// moves: ‖θ̇‖ ≤ kStallSpeed and ‖r_d − r_d,prev‖/Δt ≥ kMovingTarget (a stall, not a lag).
+class LongestStall final : public MetricAccumulator {
+ public:
+  static constexpr double kStallSpeed = 1e-3;    // rad/s: "‖θ̇‖ ≈ 0"
+  static constexpr double kMovingTarget = 1e-3;  // m/s: the target moves
+  explicit LongestStall(const MetricContext& c) : dt_(c.dt) {}
+  void add(const StepSample& s) override {
+    if (!main_phase(s)) return;
+    const bool moving = have_ && (*s.xd - previous_).norm() >= kMovingTarget * dt_;
+    previous_ = *s.xd;
+    have_ = true;
+    run_ = moving && s.dq->norm() <= kStallSpeed ? run_ + 1 : 0;
+    longest_ = std::max(longest_, run_);
+  }
+  double value() const override { return have_ ? static_cast<double>(longest_) * dt_ : kNaN; }
+
+ private:
+  double dt_;
+  Eigen::Vector3d previous_ = Eigen::Vector3d::Zero();
+  bool have_ = false;
+  long long run_ = 0, longest_ = 0;
 };
 
 // A servo statistic of the dynamic mode (NaN in kinematic runs).
@@ -395,6 +422,10 @@ std::vector<MetricEntry> make_table() {
       {"peak_joint_acceleration", "rad/s^2",
        "peak ‖θ̈‖₂ over [0, T], θ̈ = (θ̇ᵢ − θ̇ᵢ₋₁)/Δt between consecutive rows of [0, T] (smoothness)", K::real,
        false, G::none, "", 1, "", with_context<PeakJointAcceleration>()},
+      {"longest_stall_s", "s",
+       "longest time in [0, T] the arm stood still (‖θ̇‖ ≤ 1e-3 rad/s) while its target moved (‖ṙ_d‖ ≥ 1e-3 m/s, "
+       "from consecutive rows): a solver stuck, not lagging (rows × Δt)",
+       K::real, false, G::none, "", 1, "", with_context<LongestStall>()},
       {"mean_rotation_error_rad", "rad",
        "mean over [0, T] of the angle between the flange's orientation and the desired one (pose task: the held "
        "start orientation or the trajectory's orientation path R_d(t); position task: the start orientation, "
@@ -416,6 +447,13 @@ std::vector<MetricEntry> make_table() {
        K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::max_beyond)},
       {"time_unreachable_s", "s", "time in [0, T] with r_d beyond the reach (rows × Δt)", K::real, false, G::none,
        "", 1, "", with_context<OverReach>(false, OverReach::time)},
+      {"peak_joint_speed_ratio_reachable", "",
+       "peak_joint_speed_ratio over the rows of [0, T] whose r_d is within the reach (the singularity's own "
+       "effect, apart from the geometry's beyond it)",
+       K::real, false, G::none, "", 1, "", with_context<OverReach>(true, OverReach::speed_ratio)},
+      {"peak_joint_speed_ratio_unreachable", "",
+       "peak_joint_speed_ratio over the rows of [0, T] whose r_d is beyond the reach (null if none)", K::real, false,
+       G::none, "", 1, "", with_context<OverReach>(false, OverReach::speed_ratio)},
       {"solve_time_ns_mean", "ns", "mean wall-clock time of a solve (steady_clock around the call)", K::real, true,
        G::none, "solve[ns]", 1, "%10.0f", with_context<SolveTime>(false)},
       {"solve_time_ns_p99", "ns", "99th percentile of the solve times", K::real, true, G::none, "p99[ns]", 1,
