@@ -453,7 +453,8 @@ def main(argv):
         gi, mi = gammas.index(g), mus.index(m_)
         txt = "%.2f" % (e * 1e3) if math.isfinite(e) else "nan"
         if unstable(e, st):
-            txt = ("diverged" if st == "diverged" else "unstable\n%s" % txt)
+            txt = ("diverged" if st == "diverged" else
+                   "%s, Δr > %g cm\n%s" % (st, UNSTABLE_M * 100, txt))  # the status as the data has it
             ax.add_patch(plt.Rectangle((mi - 0.5, gi - 0.5), 1, 1, fill=False, hatch="xx",
                                        edgecolor="red", linewidth=0))
         ax.text(mi, gi, txt, ha="center", va="center", fontsize=8, color="k",

@@ -10,27 +10,106 @@ import json
 import math
 import os
 
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
 from plot_figures import InputError, color_of
 from pose_reaching_table import PUBLISHED
 
 ROBOTS = []        # (robot, title), from DATA/robots.json (ikbench report: the robots of models/)
+ARMS = {}          # robot -> its robots.json entry (velocity limits, reach)
 FIGURE8 = {}       # robot -> the sweep folder of its figure-eight row ("solvers" for the paper's robot)
 REF = "pinv"                       # the unbounded pseudo-inverse the paper's claim is against
 CANDIDATES = ["qp-exact", "qp-pdnn", "dls"]
-ROBUST_FACTOR = 0.5                # "more robust": peak |θ̇ᵢ|/θ̇maxᵢ ≤ this × pinv's, on every robot
+# The rule "robust on a singular path" (robust_on, written beside each verdict); each threshold
+# with its reason (RULE_REASONS, printed in the report).
+ROBUST_FACTOR = 0.5   # peak |θ̇ᵢ|/θ̇maxᵢ ≤ this × pinv's
+TRACK_FACTOR = 3.0    # Δr while reachable ≤ this × the best solver's on that robot and path ...
+TRACK_FLOOR_M = 1e-3  # ... or this, whichever is larger
+TRACK_FLOOR_RAD = 1e-3  # the same for the wrist path's rotation error
+STALL_MAX_S = 0.5     # longest_stall_s ≤ this
+RULE_REASONS = [
+    ("within its bounds", "no row beyond a position or velocity limit: a solver that buys its calm by leaving the "
+     "limits is not robust, it is unsafe"),
+    ("tracks: Δr (reach: while reachable; wrist: and the rotation error) ≤ %g × the best of the solvers that "
+     "stay within their bounds, or %g mm (%g mrad)" % (TRACK_FACTOR, 1e3 * TRACK_FLOOR_M, 1e3 * TRACK_FLOOR_RAD),
+     "near a singularity a bounded solver must give up some accuracy, so it is held to the best bounded solver "
+     "on the same robot and path, not to pinv; %g× that leaves room for damping, and below %g mm every solver "
+     "passes (the exact solvers track the wrist path to 0.005-0.09 mm); a solver far above both is lagging or "
+     "lost, and calm joints then prove nothing" % (TRACK_FACTOR, 1e3 * TRACK_FLOOR_M)),
+    ("no stall longer than %g s" % STALL_MAX_S,
+     "standing still (‖θ̇‖ ≤ 1e-3 rad/s) while the target moves is being stuck, not lagging; the paths last 8 s, "
+     "and %g s is longer than any turn-around of the paths" % STALL_MAX_S),
+    ("peak |θ̇ᵢ|/θ̇maxᵢ ≤ %g × pinv's (reach: while the target is reachable), where pinv exceeds a velocity limit"
+     % ROBUST_FACTOR,
+     "the claim is against the pseudo-inverse; at least halving its peak makes the difference the method's, "
+     "not the posture's (one posture's pinv peak moved about 2× with last-digit changes of the kinematics); "
+     "where pinv stays within its limits the path does not stress it and the clause is not judged; beyond the "
+     "reach no solver can follow, so that part of the path is shown, not judged"),
+]
 TRACE_SOLVERS = ["pinv", "dls", "qp-exact", "qp-pdnn"]
+RULE_METRICS = ["mean_error_reachable_m", "mean_error_m", "mean_rotation_error_rad", "longest_stall_s",
+                "position_limit_violations", "velocity_limit_violations", "peak_joint_speed_ratio",
+                "peak_joint_speed_ratio_reachable", "time_infeasible_s"]
 NOT_OK_TIMES = ["time_degraded_s", "time_max_iter_s", "time_infeasible_s", "time_diverged_s"]
 # The singular paths (scenarios/<robot>/<path>.yaml, sweeps DATA/<path>_<robot>/, traces
 # DATA/<path>/<robot>/): a title and the path's error columns (header, metric, scale, format).
 SINGULAR_PATHS = {
     "reach": ("reach: 5 cm beyond the stretched reach and back",
-              [("Δr reachable [mm]", "mean_error_reachable_m", 1e3, "%.2f"),
+              [("peak θ̇ᵢ/θ̇maxᵢ reachable", "peak_joint_speed_ratio_reachable", 1, "%.2f"),
+               ("unreachable", "peak_joint_speed_ratio_unreachable", 1, "%.2f"),
+               ("Δr reachable [mm]", "mean_error_reachable_m", 1e3, "%.2f"),
                ("Δr unreachable [mm]", "mean_error_unreachable_m", 1e3, "%.2f")]),
     "wrist": ("wrist: through the wrist alignment and back (pose task)",
               [("Δr [mm]", "mean_error_m", 1e3, "%.3f"),
                ("rotation error mean [mrad]", "mean_rotation_error_rad", 1e3, "%.3f"),
                ("max [mrad]", "max_rotation_error_rad", 1e3, "%.3f")]),
 }
+
+
+def _in_bounds(m):
+    return m["position_limit_violations"] == 0 and m["velocity_limit_violations"] == 0
+
+
+def robust_on(path, rows, candidates=None):
+    """The rule on one robot and path. rows: {solver: {metric: value}} of every solver there.
+    Returns {solver: [failed clause, ...]} for the candidates (CANDIDATES by default; empty list:
+    robust)."""
+    def track(m):
+        return m["mean_error_reachable_m"] if path == "reach" else m["mean_error_m"]
+
+    def least(key):  # the best of the solvers that stay within their bounds
+        vals = [key(m) for m in rows.values() if _in_bounds(m) and math.isfinite(key(m))]
+        return min(vals) if vals else float("nan")
+    best, best_rot = least(track), least(lambda m: m.get("mean_rotation_error_rad", float("nan")))
+    speed = "peak_joint_speed_ratio_reachable" if path == "reach" else "peak_joint_speed_ratio"
+    ref = rows.get(REF, {}).get(speed, float("nan"))
+    out = {}
+    for c in candidates or CANDIDATES:
+        if c not in rows:
+            continue
+        m, why = rows[c], []
+        if not _in_bounds(m):
+            why.append("left its bounds (%d position, %d velocity rows)" %
+                       (m["position_limit_violations"], m["velocity_limit_violations"]))
+        limit = max(TRACK_FACTOR * best, TRACK_FLOOR_M) if math.isfinite(best) else TRACK_FLOOR_M
+        if not track(m) <= limit:
+            why.append("Δr %.3g mm > %.3g mm" % (1e3 * track(m), 1e3 * limit))
+        if path == "wrist" and math.isfinite(best_rot):
+            rot_limit = max(TRACK_FACTOR * best_rot, TRACK_FLOOR_RAD)
+            if not m["mean_rotation_error_rad"] <= rot_limit:
+                why.append("rotation error %.3g mrad > %.3g mrad" % (1e3 * m["mean_rotation_error_rad"], 1e3 * rot_limit))
+        if not m["longest_stall_s"] <= STALL_MAX_S:
+            why.append("stood still %.2f s while the target moved" % m["longest_stall_s"])
+        if ref > 1 and not m[speed] <= ROBUST_FACTOR * ref:  # where pinv exceeds a velocity limit only
+            why.append("peak speed %.3g × pinv's" % (m[speed] / ref))
+        out[c] = why
+    return out
+
+
+def speed_tested(path, rows):
+    """Whether pinv exceeds a velocity limit there (the speed clause is judged only then)."""
+    speed = "peak_joint_speed_ratio_reachable" if path == "reach" else "peak_joint_speed_ratio"
+    return rows.get(REF, {}).get(speed, 0) > 1
 
 
 def _rows(sweep, timing, solver_filter=None):
@@ -47,6 +126,7 @@ def _rows(sweep, timing, solver_filter=None):
 
 
 def _trace(path):
+    """(t, θ̇ rows, r_d rows) of a trace.csv."""
     import numpy as np
     if not os.path.isfile(path):
         raise InputError("%s: missing (ikbench report writes it)" % path)
@@ -54,15 +134,34 @@ def _trace(path):
         header = f.readline().strip().split(",")
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     dq = [i for i, h in enumerate(header) if h.startswith("dq")]
-    if not dq or data.shape[1] != len(header):
-        raise InputError("%s: no dq columns or ragged rows" % path)
-    return data[:, 0], np.linalg.norm(data[:, dq], axis=1)
+    if not dq or data.shape[1] != len(header) or "xd" not in header:
+        raise InputError("%s: no dq or xd columns, or ragged rows" % path)
+    xd = header.index("xd")
+    return data[:, 0], data[:, dq], data[:, xd:xd + 3]
+
+
+def beyond_reach(xd, reach, np):
+    """d(r_d) − R per row: the distance to the shoulder's arc about joint 1's axis, less R (the
+    runner's ArmReach::beyond, without joint 1's range: these arms turn joint 1 all round)."""
+    shoulder, point, axis = (np.array(reach[k]) for k in ("shoulder", "axis_point", "axis"))
+    axis = axis / np.linalg.norm(axis)
+    if not reach["revolute_base"]:
+        return np.linalg.norm(xd - shoulder, axis=1) - reach["radius"]
+    s_rel = shoulder - point
+    s_ax = s_rel @ axis
+    s_rad = np.linalg.norm(s_rel - s_ax * axis)
+    p_rel = xd - point
+    p_ax = p_rel @ axis
+    p_rad = np.linalg.norm(p_rel - np.outer(p_ax, axis), axis=1)
+    return np.hypot(p_rad - s_rad, p_ax - s_ax) - reach["radius"]
 
 
 def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     with open(os.path.join(D, "robots.json"), encoding="utf-8") as f:
         robots = json.load(f)
     ROBOTS[:] = [(r["robot"], r["title"]) for r in robots]
+    ARMS.clear()
+    ARMS.update({r["robot"]: r for r in robots})
     FIGURE8.clear()
     FIGURE8.update({r["robot"]: r["figure8_sweep"] for r in robots})
     if not ROBOTS:
@@ -103,6 +202,9 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
             ys = [sw.get(rows[s][0], key, float) * scale if s in rows else float("nan") for s in solvers]
             if row_i == 0:
                 ax.set_yscale("log")
+                ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+                ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: "%g" % v))
+                ax.yaxis.set_minor_formatter(NullFormatter())
             else:
                 ax.set_ylim(0, 1.15 * max(sw_.get(rows_[s][0], key, float) for sw_, rows_ in fig_rows.values()
                                           for s in solvers if s in rows_))
@@ -135,73 +237,128 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
       "velocity limit), peak ‖θ̈‖, rows beyond a velocity limit, time with a status other than ok, and "
       "the tracking error: on reach Δr while the target is reachable and while it is not (no solver can "
       "do better outside than the overshoot, ≤ 5 cm); on wrist Δr and the rotation error.")
-    singular = {}
+    singular, metrics = {}, {}
     for path, (title, cols) in SINGULAR_PATHS.items():
         H(3, title)
-        singular[path] = {}
+        singular[path], metrics[path] = {}, {}
         table = []
         for robot, name in ROBOTS:
             sw = Sweep(os.path.join(D, path + "_" + robot, "sweep.csv"))
             rows = _rows(sw, load_timing(os.path.join(D, path + "_" + robot, "sweep_timing.csv")))
             singular[path][robot] = {sn: sw.get(r, "peak_joint_speed_ratio", float) for sn, (r, _) in rows.items()}
+            metrics[path][robot] = {sn: {k: sw.get(r, k, float) for k in RULE_METRICS if sw.has(k)}
+                                    for sn, (r, _) in rows.items()}
             for sn, (r, _) in rows.items():
                 not_ok = sum(sw.get(r, k, float) for k in NOT_OK_TIMES)
                 table.append([name, sn, "%.2f" % sw.get(r, "peak_joint_speed_ratio", float),
                               "%.3g" % sw.get(r, "peak_joint_acceleration", float)] +
                              [fmt % (sw.get(r, key, float) * scale) for _, key, scale, fmt in cols] +
-                             ["%d" % sw.get(r, "velocity_limit_violations", int), "%.3f" % not_ok,
-                              sw.get(r, "status")])
+                             ["%d" % sw.get(r, "velocity_limit_violations", int),
+                              "%.3f" % sw.get(r, "longest_stall_s", float), "%.3f" % not_ok, sw.get(r, "status")])
         TAB(["robot", "solver", "peak max θ̇ᵢ/θ̇maxᵢ", "peak ‖θ̈‖ [rad/s²]"] + [c[0] for c in cols] +
-            ["vel viol rows", "not ok [s]", "status"], table)
-    P("**Verdict per path** (rule: a solver is more robust to a path's singularity than `pinv` if its "
-      "peak max θ̇ᵢ/θ̇maxᵢ there is ≤ %g × pinv's on every robot; the ratios per robot, the robots "
-      "where the rule holds, and the same rule over only the robots on which pinv exceeds a velocity "
-      "limit, peak max θ̇ᵢ/θ̇maxᵢ > 1: where pinv stays within its limits the path does not test the "
-      "claim):" % ROBUST_FACTOR)
+            ["vel viol rows", "longest stall [s]", "not ok [s]", "status"], table)
+    P("**Verdict per path.** A solver is robust on a singular path, on a robot, when all four hold "
+      "(each threshold with its reason):")
+    TAB(["clause", "why this threshold"], [[c, r] for c, r in RULE_REASONS])
+    P("It is more robust than `pinv` on the path when the rule holds on every robot. The reasons column "
+      "names every clause that failed, per robot.")
     verdicts = []
     for path in SINGULAR_PATHS:
-        stressed = [name for r, name in ROBOTS if singular[path][r].get(REF, 0) > 1]
+        per_robot = {r: robust_on(path, metrics[path][r]) for r, _ in ROBOTS}
         for c in CANDIDATES:
-            ratios = [(name, singular[path][r][c] / singular[path][r][REF]) for r, name in ROBOTS
-                      if c in singular[path][r] and REF in singular[path][r] and singular[path][r][REF] > 0]
-            yes = bool(ratios) and all(x <= ROBUST_FACTOR for _, x in ratios)
-            where = [x <= ROBUST_FACTOR for n, x in ratios if n in stressed]
-            verdicts.append([path, c, ", ".join("%s %.3g" % (n, x) for n, x in ratios),
-                             ", ".join(n for n, x in ratios if x <= ROBUST_FACTOR) or "none",
-                             "**yes**" if yes else "**no**",
-                             ("**yes**" if all(where) else "**no**") + " (%s)" % ", ".join(stressed)
-                             if where else "untested (pinv within its limits everywhere)"])
-    TAB(["path", "solver", "peak speed ratio / pinv's, per robot", "rule holds on",
-         "more robust than pinv (every robot)?", "where pinv exceeds a velocity limit"], verdicts)
+            fails = [(name, per_robot[r].get(c)) for r, name in ROBOTS if c in per_robot[r]]
+            holds = [name for name, why in fails if not why]
+            reasons = "; ".join("%s: %s" % (name, ", ".join(why)) for name, why in fails if why) or "-"
+            tested = [name for r, name in ROBOTS if speed_tested(path, metrics[path][r])]
+            verdicts.append([path, c, ", ".join(holds) or "none",
+                             "**yes**" if fails and len(holds) == len(fails) else "**no**", reasons,
+                             ", ".join(tested) or "none"])
+    TAB(["path", "solver", "robust on", "more robust than pinv (every robot)?", "reasons (clauses that failed)",
+         "speed clause judged on (pinv beyond a limit)"], verdicts)
 
-    _speed_figure(D, "reach", "fig16_reach_speed", "‖θ̇‖ on reach (out to 5 cm beyond the reach at t = 4 s, and back)",
-                  "‖θ̇‖ over time on reach, one panel per robot: the target leaves the reach around t = 4 s.",
-                  save, plt, np, IMG)
-    _speed_figure(D, "wrist", "fig17_wrist_speed", "‖θ̇‖ on wrist (through the wrist alignment and back)",
-                  "‖θ̇‖ over time on wrist, one panel per robot: the wrist joint crosses its alignment "
-                  "once on the way out and once on the way back.", save, plt, np, IMG)
+    _stalls(D, metrics, P, np)
+    _speed_figure(D, "reach", "fig16_reach_speed", "out to 5 cm beyond the reach and back", save, plt, np, IMG)
+    _speed_figure(D, "wrist", "fig17_wrist_speed", "through the wrist alignment and back", save, plt, np, IMG)
 
 
-def _speed_figure(D, path, fig_name, title, caption, save, plt, np, IMG):
-    """‖θ̇‖ over time of TRACE_SOLVERS on one singular path, one panel per robot (log scale)."""
+def _stalls(D, metrics, P, np):
+    """A paragraph per candidate run that fails the stall clause: where it stood still, which
+    joints were at a limit, how much of it was infeasible, from its trace and row."""
+    for path in SINGULAR_PATHS:
+        for robot, name in ROBOTS:
+            for c in CANDIDATES:
+                m = metrics[path][robot].get(c)
+                if not m or not m["longest_stall_s"] > STALL_MAX_S or c not in TRACE_SOLVERS:
+                    continue
+                t, dq, xd = _trace(os.path.join(D, path, robot, c, "trace.csv"))
+                with open(os.path.join(D, path, robot, c, "trace.csv"), encoding="utf-8") as f:
+                    header = f.readline().strip().split(",")
+                q = np.loadtxt(os.path.join(D, path, robot, c, "trace.csv"), delimiter=",", skiprows=1, ndmin=2)[
+                    :, [i for i, h in enumerate(header) if h.startswith("q")]]
+                still = (np.linalg.norm(dq, axis=1) <= 1e-3) & (t >= 0)
+                best, start = (0, 0), None
+                for i, s_ in enumerate(list(still) + [False]):
+                    if s_ and start is None:
+                        start = i
+                    elif not s_ and start is not None:
+                        best = max(best, (i - start, start))
+                        start = None
+                n, a = best
+                lo, hi = np.array(ARMS[robot]["lower_limits"]), np.array(ARMS[robot]["upper_limits"])
+                at = ["%d (%s limit, %.4g rad)" % (j + 1, "lower" if q[a, j] - lo[j] < 1e-3 else "upper", q[a, j])
+                      for j in range(q.shape[1]) if q[a, j] - lo[j] < 1e-3 or hi[j] - q[a, j] < 1e-3]
+                P("**Why %s stalls on %s's %s path.** It stands still for %.2f s (t = %.2f-%.2f s) while the target "
+                  "moves on%s; the task is infeasible within the bounds for %.2f s of the run (`time_infeasible_s`), "
+                  "so each of those steps is the bounded least squares of the fallback (checked against a "
+                  "brute-force fit by tests/qp_exact_test.cpp): θ̇ ≈ 0 is then the best velocity within the bounds, i.e. no joint velocity the "
+                  "bounds allow reduces the linearised error. That is a property of the velocity-level problem at "
+                  "that posture (joints pinned at their limits near the stretched arm's singularity), not a defect "
+                  "of the solver: getting out needs a motion that first moves away from the target, which a "
+                  "velocity-level step that minimises the error cannot take."
+                  % (c, name, path, m["longest_stall_s"], t[a], t[min(a + n, len(t) - 1)],
+                     (", with joints " + ", ".join(at) + " pinned") if at else "",
+                     metrics[path][robot].get(c, {}).get("time_infeasible_s", float("nan"))))
+
+
+SPEED_LABEL = r"$\max_i\ |\dot\theta_i| / \dot\theta_{\max,i}$"
+
+
+def _speed_figure(D, path, fig_name, what, save, plt, np, IMG):
+    """The quantity the verdict judges, max_i |θ̇ᵢ|/θ̇maxᵢ, over time for TRACE_SOLVERS on one
+    singular path, one panel per robot (log scale), the velocity limit drawn, the time the target
+    is beyond the reach shaded (from the trace's r_d and the arm's reach)."""
     fig, axes = plt.subplots(1, len(ROBOTS), figsize=(13, 4.2), sharey=True)
-    srcs = []
+    srcs, outside = [], []
     for ax, (robot, name) in zip(axes, ROBOTS):
         ax.set_yscale("log")
+        vmax = np.array(ARMS[robot]["velocity_limits"])
+        shaded = False
         for s in TRACE_SOLVERS:
             trace = os.path.join(D, path, robot, s, "trace.csv")
             srcs.append(trace)
-            t, speed = _trace(trace)
+            t, dq, xd = _trace(trace)
             keep = t >= 0
-            ax.plot(t[keep], np.maximum(speed[keep], 1e-4), color=color_of(s), linewidth=1, label=s)
+            ratio = np.max(np.abs(dq[keep]) / vmax, axis=1)
+            ax.plot(t[keep], np.maximum(ratio, 1e-4), color=color_of(s), linewidth=1, label=s)
+            if not shaded:
+                far = beyond_reach(xd[keep], ARMS[robot]["reach"], np) > 0
+                if far.any():
+                    tt = t[keep][far]
+                    ax.axvspan(tt[0], tt[-1], color="0.85", zorder=0,
+                               label="target beyond the reach" if not outside else None)
+                    outside.append("%s %.2f-%.2f s" % (name, tt[0], tt[-1]))
+                shaded = True
+        ax.axhline(1, color="k", linestyle="--", linewidth=0.8, label="velocity limit" if ax is axes[0] else None)
         ax.set_title(name)
         ax.set_xlabel("t [s]")
         ax.set_xlim(0, 8)
-    axes[0].set_ylabel("‖θ̇‖ [rad/s] (log, floor 1e-4)")
-    axes[0].legend(loc="upper left", fontsize=8)
-    fig.suptitle("Robust to singularities? " + title)
+    axes[0].set_ylabel(SPEED_LABEL + " (log, floor 1e-4)")
+    axes[0].legend(loc="upper left", fontsize=7)
+    fig.suptitle("Robust to singularities? The largest joint speed over its limit on %s, per robot" % path)
     save(fig, fig_name, srcs, path + " speed")
-    IMG("figures/%s.png" % fig_name, caption)
+    where = ("; the target is beyond the reach (shaded) " + ", ".join(outside)) if outside else ""
+    IMG("figures/%s.png" % fig_name, "max over the joints of |θ̇ᵢ|/θ̇maxᵢ (the verdict's speed clause) over time "
+        "on %s, one panel per robot, the dashed line at 1 the velocity limit%s." % (what, where))
 
 
 def _pose_reaching(D, H, P, TAB):

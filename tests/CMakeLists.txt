@@ -112,3 +112,7 @@ set_tests_properties(install.example PROPERTIES LABELS install TIMEOUT 600)
 # `ikbench bench` end to end on test URDFs of each shape and a built-in robot, bench.html in Chromium.
 add_test(NAME bench.end_to_end COMMAND bash ${IKB_SOURCE_DIR}/tests/bench_test.sh $<TARGET_FILE:ikbench>)
 set_tests_properties(bench.end_to_end PROPERTIES LABELS bench TIMEOUT 600 PROCESSORS 2)
+# The report's singularity verdict rule on real runs, with a solver made to stall.
+add_test(NAME report.verdict_rule COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/tests/report_rule_test.py
+  --ikbench $<TARGET_FILE:ikbench> --faulty $<TARGET_FILE:ikb_plugin_faulty>)
+set_tests_properties(report.verdict_rule PROPERTIES LABELS report TIMEOUT 300)

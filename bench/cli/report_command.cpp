@@ -281,7 +281,7 @@ int report_command(const ReportOptions& o) {
     m += "},\n";
     m += "  \"ikbench_version\": " + json_string(ikb::kVersion) + "\n}\n";
     write_file_atomic(data / "manifest.json", m);
-    write_file_atomic(data / "robots.json", robots_json(robots));
+    write_file_atomic(data / "robots.json", robots_json(robots, singular));
   }
 
   step("script", "report.py", [&] {

@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ikb/sim/model_cache.hpp"
+#include "ikb/sim/robot_model.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -46,10 +49,26 @@ std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::ve
   return out;
 }
 
-std::string robots_json(const std::vector<ReportRobot>& robots) {
+std::string robots_json(const std::vector<ReportRobot>& robots, const std::vector<SingularRun>& runs) {
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
-  for (const auto& r : robots)
-    j.push_back({{"robot", r.folder.name}, {"title", r.folder.title}, {"figure8_sweep", r.figure8_sweep}});
+  for (const auto& r : robots) {
+    nlohmann::ordered_json e{{"robot", r.folder.name}, {"title", r.folder.title}, {"figure8_sweep", r.figure8_sweep}};
+    // the arm of its reach scenario: what the figures draw limits and the reach from
+    for (const auto& run : runs) {
+      if (run.robot != r.folder.name || run.path != "reach") continue;
+      const auto model = shared_model(run.scenario.model);
+      const JointVec& v = model->limits().velocity;
+      const ArmReach& reach = model->reach();
+      auto vec = [](const Eigen::Vector3d& x) { return std::vector<double>{x.x(), x.y(), x.z()}; };
+      const JointLimits& lim = model->limits();
+      e["velocity_limits"] = std::vector<double>(v.data(), v.data() + v.size());
+      e["lower_limits"] = std::vector<double>(lim.lower.data(), lim.lower.data() + lim.lower.size());
+      e["upper_limits"] = std::vector<double>(lim.upper.data(), lim.upper.data() + lim.upper.size());
+      e["reach"] = {{"shoulder", vec(reach.shoulder)}, {"axis_point", vec(reach.axis_point)}, {"axis", vec(reach.axis)},
+                    {"revolute_base", reach.revolute_base}, {"radius", reach.radius}};
+    }
+    j.push_back(e);
+  }
   return j.dump(1) + "\n";
 }
 

@@ -28,7 +28,6 @@ std::vector<ReportRobot> report_robots(const std::filesystem::path& models, cons
 std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::vector<ReportRobot>& robots,
                                                                    const std::filesystem::path& scenarios);
 // DATA/robots.json for scripts/report_robots.py: [{"robot", "title", "figure8_sweep"}, ...].
-std::string robots_json(const std::vector<ReportRobot>& robots);
 // scenarios/<robot>/reach.yaml and wrist.yaml per robot, loaded and checked, and the solvers whose
 // traces the report keeps (DIR/data/<path>/<robot>/<solver>/, path = reach or wrist).
 struct SingularRun {
@@ -38,5 +37,8 @@ struct SingularRun {
 std::vector<SingularRun> load_singular_scenarios(const std::vector<ReportRobot>& robots,
                                                  const std::filesystem::path& scenarios);
 const std::vector<std::string>& singular_trace_solvers();
+// DATA/robots.json: per robot its name, title, figure-eight sweep, and from its reach scenario's
+// arm the velocity and position limits and the reach (shoulder, joint 1's axis, R) the figures draw.
+std::string robots_json(const std::vector<ReportRobot>& robots, const std::vector<SingularRun>& runs);
 
 }  // namespace ikb::cli

@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""The report's singularity verdict rule (scripts/report_robots.py, robust_on) on real runs: on
+the LWR's reach path a solver made to stand still (fault-stall of tests/plugins/faulty_plugin.cpp,
+θ̇ = 0 from t = 1 s) fails the rule for its stall, qp-exact beside it passes, and each clause fails
+on the row that breaks it (a velocity bound left, a lag, pinv's own peak). Usage:
+report_rule_test.py --ikbench BIN --faulty PLUGIN.so"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import report_robots  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--ikbench", required=True)
+ap.add_argument("--faulty", required=True)
+a = ap.parse_args()
+failures = []
+
+
+def expect(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+with tempfile.TemporaryDirectory() as d:
+    scen = os.path.join(d, "reach.yaml")
+    with open(scen, "w") as f:
+        f.write("extends: %s/scenarios/kuka_lwr/reach.yaml\nsolver_params:\n  fault-stall:\n    after: 3000\n" % ROOT)
+    solvers = ["pinv", "qp-exact", "fault-stall"]
+    r = subprocess.run([a.ikbench, "run", scen, "--plugin", a.faulty, "--out", os.path.join(d, "out")] +
+                       sum([["--solver", s] for s in solvers], []), capture_output=True, text=True)
+    expect(r.returncode == 0, "the reach runs (%s)" % r.stderr[-300:])
+    rows = {}
+    for s in solvers:
+        with open(os.path.join(d, "out", s, "summary.json")) as f:
+            rows[s] = json.load(f)
+    stall = rows["fault-stall"]["longest_stall_s"]
+    # it stands still from t = 1 s to 8 s; the target turns round at t = 4 s (speed < 1 mm/s for a
+    # few ms there), so the longest stall while it moves is the way back, about 4 s
+    expect(3.9 <= stall <= 4.0, "longest_stall_s of fault-stall is its stall on the way back, ~4 s (%g)" % stall)
+    expect(rows["qp-exact"]["longest_stall_s"] < 0.1, "qp-exact does not stall on the LWR's reach")
+    verdict = report_robots.robust_on("reach", rows, ["qp-exact", "fault-stall"])
+    expect(any("stood still" in w for w in verdict["fault-stall"]), "the stalling solver fails the rule for its stall: %s"
+           % verdict["fault-stall"])
+    expect(verdict["qp-exact"] == [], "qp-exact passes beside it: %s" % verdict["qp-exact"])
+
+    # each clause on its own: copies of qp-exact's row with one thing broken
+    base = dict(rows["qp-exact"])
+    cases = {"velocity bound left": (dict(base, velocity_limit_violations=3), "left its bounds"),
+             "a lag": (dict(base, mean_error_reachable_m=10 * base["mean_error_reachable_m"] + 0.01), "Δr"),
+             "pinv's peak": (dict(base, peak_joint_speed_ratio_reachable=0.9 * rows["pinv"]["peak_joint_speed_ratio_reachable"]),
+                             "peak speed")}
+    for what, (row, words) in cases.items():
+        v = report_robots.robust_on("reach", {"pinv": rows["pinv"], "qp-exact": base, "x": row}, ["x"])["x"]
+        expect(len(v) == 1 and words in v[0], "%s fails exactly that clause: %s" % (what, v))
+    calm = dict(rows["pinv"], peak_joint_speed_ratio_reachable=0.8)  # pinv within its limits: not judged
+    v = report_robots.robust_on("reach", {"pinv": calm, "qp-exact": base}, ["qp-exact"])["qp-exact"]
+    expect(v == [] and not report_robots.speed_tested("reach", {"pinv": calm}),
+           "where pinv stays within its limits the speed clause is not judged")
+
+sys.exit(1 if failures else 0)
