@@ -55,7 +55,8 @@ TEST(Cli, RunWritesTheDesignFormatsAndNoTemporaryFiles) {
     std::ifstream trace(dir / "out" / solver / "trace.csv");
     std::string header;
     std::getline(trace, header);
-    EXPECT_EQ(header, "t,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7,x,y,z,xd,yd,zd,err,ke,ke_true,err_rot");
+    EXPECT_EQ(header, "t,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7,x,y,z,xd,yd,zd,err,ke,ke_true,err_rot,"
+                      "cmd_dq1,cmd_dq2,cmd_dq3,cmd_dq4,cmd_dq5,cmd_dq6,cmd_dq7");
     long rows = 0;
     for (std::string line; std::getline(trace, line);) ++rows;
     EXPECT_EQ(rows, 2500);  // 2 s approach + 0.5 s at 1 ms

@@ -174,3 +174,28 @@ TEST(Divergence, JointExcursionFindsTheFirstJointBeyondItsLimitByTheMargin) {
 
 }  // namespace
 }  // namespace ikb
+
+// A solver that ignores ξ± (dls) on the joint-limit scenario: the runner holds joint 4 at its
+// limit, so the row's θ̇ (what kinetic energy, speeds and violations are computed from) is the
+// realised one, 0 for the held joint, while cmd_dq keeps the solver's command; where no joint is
+// held the two are the same bits.
+TEST(RealisedVelocity, AJointHeldAtItsLimitMovesAtZeroWhileItsCommandIsKept) {
+  const ikb::Scenario sc = ikb::load_scenario(IKB_SOURCE_DIR "/scenarios/figure8_limit.yaml");
+  const auto model = ikb::shared_model(sc.model);
+  const ikb::RunResult r = ikb::run_kinematic(sc, *model, "dls");
+  const double upper = model->limits().upper(3);
+  int held = 0, free_rows = 0;
+  for (const auto& row : r.trace) {
+    const bool at_limit = row.q(3) == upper && row.dq_cmd(3) > 0;
+    if (at_limit) {
+      ++held;
+      EXPECT_EQ(row.dq(3), 0) << "t = " << row.t;
+      EXPECT_NEAR(row.ke, 0.5 * row.dq.dot(sc.H_diagonal.asDiagonal() * row.dq), 1e-15) << "t = " << row.t;
+    } else if (row.q(3) < upper - 0.01) {
+      ++free_rows;
+      ASSERT_TRUE(row.dq == row.dq_cmd) << "t = " << row.t;
+    }
+  }
+  EXPECT_GT(held, 100);  // the held interval (about 7 s of this run)
+  EXPECT_GT(free_rows, 10000);
+}

@@ -128,7 +128,8 @@ TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
     const std::string& key = metric_table()[i].key;
     const bool undefined = key.rfind("servo_", 0) == 0 || key.rfind("diverged_", 0) == 0 ||
                            key == "mean_error_unreachable_m" || key == "max_error_unreachable_m" ||
-                           key == "max_beyond_reach_m" || metric_table()[i].scope == MetricScope::pose_reaching;
+                           key == "max_beyond_reach_m" || key == "peak_joint_speed_ratio_unreachable" ||
+                           metric_table()[i].scope == MetricScope::pose_reaching;
     EXPECT_EQ(std::isnan(r.summary.values[i]), undefined) << key;
   }
   // peak ‖θ̈‖ is the largest backward difference of θ̇ between rows of [0, T]
@@ -144,6 +145,9 @@ TEST(MetricsTable, EveryEntryHasAValueAndTheServoOnesAreNullWithoutServos) {
   for (const auto& row : r.trace)
     if (row.t >= 0) ratio = std::max(ratio, row.dq.cwiseAbs().cwiseQuotient(model->limits().velocity).maxCoeff());
   EXPECT_DOUBLE_EQ(r.summary.metric("peak_joint_speed_ratio"), ratio);
+  // all of this path is reachable: the reachable peak is the peak; the stall needs a still arm
+  EXPECT_DOUBLE_EQ(r.summary.metric("peak_joint_speed_ratio_reachable"), ratio);
+  EXPECT_EQ(r.summary.metric("longest_stall_s"), 0);
 }
 
 }  // namespace

@@ -382,7 +382,7 @@ std::vector<MetricEntry> make_table() {
        with<MeanOverMain>(+[](const StepSample& s) { return s.err; })},
       {"max_error_m", "m", "peak ‖r − r_d‖ over [0, T]", K::real, false, G::tolerance, "peak[mm]", 1e3, "%9.3f",
        with<MaxOverMain>(+[](const StepSample& s) { return s.err; })},
-      {"mean_kinetic_energy", "J", "mean of ½θ̇ᵀHθ̇ over [0, T], H of the scenario (eq. 5)", K::real, false,
+      {"mean_kinetic_energy", "J", "mean of ½θ̇ᵀHθ̇ over [0, T], H of the scenario (eq. 5) (θ̇: the realised joint velocity of the row, the trace's dq; cmd_dq is the solver's command)", K::real, false,
        G::tolerance, "mean KE[J]", 1, "%10.5f",
        with<MeanOverMain>(+[](const StepSample& s) { return s.ke; })},
       {"mean_kinetic_energy_true", "J", "mean of ½θ̇ᵀM(θ)θ̇ over [0, T], M the model's joint-space inertia",
@@ -395,12 +395,12 @@ std::vector<MetricEntry> make_table() {
        with_context<CountRows>(+[](const StepSample& s, const MetricContext& c) {
          return ((*s.q - c.limits.lower).cwiseMin(c.limits.upper - *s.q).array() < 0).any();
        })},
-      {"velocity_limit_violations", "", "rows with some |θ̇ᵢ| beyond its velocity limit", K::count, false, G::exact,
+      {"velocity_limit_violations", "", "rows with some realised |θ̇ᵢ| beyond its velocity limit", K::count, false, G::exact,
        "vel viol", 1, "%9.0f",
        with_context<CountRows>(+[](const StepSample& s, const MetricContext& c) {
          return (s.dq->cwiseAbs().array() > c.limits.velocity.array()).any();
        })},
-      {"peak_joint_speed", "rad/s", "peak ‖θ̇‖₂ over the rows of [0, T]", K::real, false, G::none, "", 1, "",
+      {"peak_joint_speed", "rad/s", "peak ‖θ̇‖₂ of the realised θ̇ over the rows of [0, T]", K::real, false, G::none, "", 1, "",
        with<MaxOverMain>(+[](const StepSample& s) { return s.dq->norm(); })},
       {"peak_joint_speed_ratio", "", "peak over the rows of [0, T] and the joints of |θ̇ᵢ| / θ̇maxᵢ (the velocity limits)",
        K::real, false, G::none, "", 1, "", [](const MetricContext& c) {

@@ -55,7 +55,9 @@ std::string trace_header(int n) {
   std::string h = "t";
   for (int i = 1; i <= n; ++i) h += ",q" + std::to_string(i);
   for (int i = 1; i <= n; ++i) h += ",dq" + std::to_string(i);
-  return h + ",x,y,z,xd,yd,zd,err,ke,ke_true,err_rot";
+  h += ",x,y,z,xd,yd,zd,err,ke,ke_true,err_rot";
+  for (int i = 1; i <= n; ++i) h += ",cmd_dq" + std::to_string(i);
+  return h;
 }
 
 void write_file_atomic(const fs::path& file, const std::string& content) {
@@ -92,6 +94,7 @@ void write_trace_csv(const fs::path& file, const std::vector<TraceRow>& trace, i
     out += ',', append(out, r.ke);
     out += ',', append(out, r.ke_true);
     out += ',', append(out, r.err_rot);
+    for (int i = 0; i < n; ++i) out += ',', append(out, r.dq_cmd.size() == n ? r.dq_cmd(i) : r.dq(i));
     out += '\n';
   }
   write_file_atomic(file, out);

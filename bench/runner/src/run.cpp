@@ -1,5 +1,6 @@
 #include "ikb/runner/run.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ikb/runner/registry.hpp"
@@ -28,6 +29,7 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   const JointMat H_fixed = sc.H_diagonal.asDiagonal();
   const bool mass = sc.h_mode == HMode::mass, massless = !model.massless_links().empty();
   JointVec theta = sc.initial_posture, qdot = JointVec::Zero(model.dof()), out;
+  JointVec next(model.dof()), realised(model.dof());  // θ of the next row, (next − θ)/Δt
   const StepKinematics& k = builder.kinematics();
 
   for (long long i = 0; i < n.total; ++i) {
@@ -41,15 +43,23 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     // Euler, so that θ of the next row is θ + Δt θ̇ as at the velocity level)
     qdot = accel ? JointVec(qdot + sc.dt * out) : out;
     if (accel && !rec.velocity_bounded(qdot, t)) break;
-    // ½θ̇ᵀM(θ)θ̇: with H = M(θ) at the velocity level the builder has M in p.H, else from the
-    // body velocities (no M needed)
-    // (NaN when the model's inertias are placeholders: a URDF without <inertial>)
-    const double ke_true = massless ? NAN : mass && !accel ? 0.5 * qdot.dot(p.H * qdot) : data.kinetic_energy(qdot);
-    const double ke = mass ? ke_true : 0.5 * qdot.dot(H_fixed * qdot);
-    if (!rec.record(t, theta, qdot, k.r, k.rd, ke, ke_true, k.rot_error)) break;  // ran away: diverged
-
-    theta += sc.dt * qdot;  // eq. 32
-    if (!entry.takes_bounds) theta = theta.cwiseMax(model.limits().lower).cwiseMin(model.limits().upper);
+    // eq. 32; a solver that does not honour ξ± is held at the position limits by the runner, so
+    // the joints move at the realised (next − θ)/Δt, not at the commanded θ̇ where one is clamped
+    next = theta + sc.dt * qdot;
+    realised = qdot;  // bit for bit where no limit holds the joint
+    if (!entry.takes_bounds)
+      for (int j = 0; j < next.size(); ++j) {
+        const double held = std::clamp(next(j), model.limits().lower(j), model.limits().upper(j));
+        if (held != next(j)) realised(j) = (held - theta(j)) / sc.dt, next(j) = held;
+      }
+    // ½θ̇ᵀM(θ)θ̇ of the realised θ̇: with H = M(θ) at the velocity level the builder has M in p.H,
+    // else from the body velocities (no M needed); NaN when the model's inertias are placeholders
+    // (a URDF without <inertial>)
+    const double ke_true =
+        massless ? NAN : mass && !accel ? 0.5 * realised.dot(p.H * realised) : data.kinetic_energy(realised);
+    const double ke = mass ? ke_true : 0.5 * realised.dot(H_fixed * realised);
+    if (!rec.record(t, theta, realised, k.r, k.rd, ke, ke_true, k.rot_error, nullptr, &qdot)) break;  // ran away
+    theta = next;
   }
   return rec.finish();
 }

@@ -74,14 +74,17 @@ class RunRecorder {
   // error. `servo` (dynamic mode) is what the servos did with the previous command.
   // Returns false, after recording the row, when the run has run away (kRunawayError,
   // kRunawaySpeedRatio): the run then ends as diverged.
+  // `qdot` is the realised θ̇ (what the metrics use); `commanded`, the solver's θ̇ where it
+  // differs (a joint held at a limit by the runner), else the same.
   bool record(double t, const JointVec& theta, const JointVec& qdot, const Eigen::Vector3d& x,
               const Eigen::Vector3d& xd, double ke, double ke_true, double err_rot,
-              const ServoSample* servo = nullptr) {
+              const ServoSample* servo = nullptr, const JointVec* commanded = nullptr) {
     TraceRow& row = trace_[keep_ ? rows_ : 0];
     ++rows_;
     row.t = t;
     row.q = theta;
     row.dq = qdot;
+    row.dq_cmd = commanded ? *commanded : qdot;
     row.x = x;
     row.xd = xd;
     row.err = (x - xd).norm();
@@ -102,7 +105,7 @@ class RunRecorder {
     s.servo = servo;
     metrics_.add(s);
     if (rows_ == 1) runaway_error_ = std::max(kRunawayError, 2 * row.err);
-    return !ran_away(t, row.err, qdot);
+    return !ran_away(t, row.err, row.dq_cmd);  // the command runs away, held or not
   }
 
   // The simulated state after the step at t left the joint limits (dynamic mode, `d` from

@@ -68,6 +68,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
     const double t = static_cast<double>(i - n.approach) * sc.dt;
     // the robot's state and how far it is from what it was told to reach by now
     const JointVec theta = physics.qpos();
+    const JointVec measured_v = physics.qvel();  // the realised θ̇ of the row (the solver's is the command)
     kin.set_positions(theta);
     const Eigen::Vector3d x = kin.site_position(site);
     const Eigen::Matrix3d R = kin.site_rotation(site);
@@ -89,8 +90,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
     // ½θ̇ᵀM(θ)θ̇ at the measured θ, from body velocities: the builder left the data at θ_s, which
     // is θ itself without noise
     if (dyn.noise_std > 0) kin.set_positions(theta);
-    const double ke_true = kin.kinetic_energy(out);
-    const double ke = sc.h_mode == HMode::mass ? ke_true : 0.5 * out.dot(H_fixed * out);
+    const double ke_true = kin.kinetic_energy(measured_v);
+    const double ke = sc.h_mode == HMode::mass ? ke_true : 0.5 * measured_v.dot(H_fixed * measured_v);
 
     theta_cmd += sc.dt * out;  // eq. 32, on the command
     if (!entry.takes_bounds)
@@ -116,7 +117,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
       servo.force_ratio = std::max(servo.force_ratio, physics.max_servo_force_ratio());
     }
     // the row of this step; the servo errors measured at its start refer to the previous command
-    if (!rec.record(t, theta, out, x, k.rd, ke, ke_true, err_rot, &servo)) break;  // ran away: diverged
+    if (!rec.record(t, theta, measured_v, x, k.rd, ke, ke_true, err_rot, &servo, &out)) break;  // ran away
     // the simulation blew up or a joint left its limits: end as diverged, with the reason
     if (joint_excursion(physics.qpos(), model.limits(), t + sc.dt, divergence)) {
       rec.physics_diverged(divergence);

@@ -8,7 +8,8 @@
 
 namespace ikb {
 
-// Header of trace.csv for n joints: t,q1..qn,dq1..dqn,x,y,z,xd,yd,zd,err,ke,ke_true,err_rot
+// Header of trace.csv for n joints: t,q1..qn,dq1..dqn,x,y,z,xd,yd,zd,err,ke,ke_true,err_rot,
+// cmd_dq1..cmd_dqn (dq: the realised θ̇, what the metrics use; cmd_dq: the commanded one)
 std::string trace_header(int n);
 void write_trace_csv(const std::filesystem::path& file, const std::vector<TraceRow>& trace, int n);
 // queries.csv of a pose-reaching run: query,solved,claimed,time_s,iterations,restarts,

@@ -28,7 +28,8 @@ namespace ikb {
 // holds only approximately (to the servo tracking error, see the servo_* metrics).
 struct TraceRow {
   double t;
-  JointVec q, dq;
+  JointVec q, dq;  // θ and the realised θ̇ of the row (kinematic mode: (θ_next − θ)/Δt, the limits held)
+  JointVec dq_cmd; // the commanded θ̇ (the solver's output; the integrated θ̇ at the acceleration level)
   Eigen::Vector3d x, xd;
   double err, ke;
   double ke_true;  // ½θ̇ᵀM(θ)θ̇ with MuJoCo's joint-space inertia
