@@ -59,6 +59,9 @@ SINGULAR_PATHS = {
                ("unreachable", "peak_joint_speed_ratio_unreachable", 1, "%.2f"),
                ("Δr reachable [mm]", "mean_error_reachable_m", 1e3, "%.2f"),
                ("Δr unreachable [mm]", "mean_error_unreachable_m", 1e3, "%.2f")]),
+    "elbow": ("elbow: to 0.1 mm inside the stretched reach and back (through the stretched elbow)",
+              [("Δr [mm]", "mean_error_m", 1e3, "%.2f"),
+               ("peak [mm]", "max_error_m", 1e3, "%.2f")]),
     "wrist": ("wrist: through the wrist alignment and back (pose task)",
               [("Δr [mm]", "mean_error_m", 1e3, "%.3f"),
                ("rotation error mean [mrad]", "mean_rotation_error_rad", 1e3, "%.3f"),
@@ -224,11 +227,11 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
 
     H(2, "Robust to singularities?")
     P("The paper's title claim: the QP \"is more robust to singularities\" than pseudo-inverse "
-      "methods, on two singular paths per robot. `scenarios/<robot>/reach.yaml` drives the flange along "
+      "methods, on three singular paths per robot. `scenarios/<robot>/reach.yaml` drives the flange along "
       "a ray from the shoulder to 5 cm beyond the arm's stretched reach R and back (8 s; R from the "
       "kinematics: the largest distance from the shoulder, joint 2's anchor, to the flange within the "
       "ranges of joints 2..n; a target is reachable within R of the shoulder's arc about joint 1's axis, "
-      "which for these arms, their shoulder on that axis, is the shoulder itself). `scenarios/<robot>/wrist.yaml` (pose task) holds the flange in place and turns "
+      "which for these arms, their shoulder on that axis, is the shoulder itself); `scenarios/<robot>/elbow.yaml` follows the same ray to 0.1 mm inside R and back, so the target stays reachable while the arm passes its fully stretched elbow. `scenarios/<robot>/wrist.yaml` (pose task) holds the flange in place and turns "
       "it about the wrist joint's axis and back (8 s), so the exact solution crosses the wrist alignment "
       "twice: KUKA θ6 = 0 and UR5e θ5 = 0 (two wrist axes on one line), Panda θ6 = π (joints 5 and 7 "
       "parallel, 0.088 m apart). On the 6-joint UR5e that is a true singularity (the 6×6 Jacobian "
@@ -279,6 +282,8 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     _stalls(D, metrics, P, np)
     _speed_figure(D, "reach", "fig16_reach_speed", "out to 5 cm beyond the reach and back", save, plt, np, IMG)
     _speed_figure(D, "wrist", "fig17_wrist_speed", "through the wrist alignment and back", save, plt, np, IMG)
+    _speed_figure(D, "elbow", "fig18_elbow_speed", "to 0.1 mm inside the reach and back (through the stretched "
+                  "elbow)", save, plt, np, IMG)
 
 
 def _stalls(D, metrics, P, np):

@@ -18,9 +18,9 @@ std::vector<ReportRobot> report_robots(const fs::path& models, const fs::path& s
   for (const RobotFolder& f : robot_folders(models)) {
     const bool paper = fs::equivalent(f.dir / "scene.xml", paper_model, ec);
     std::vector<fs::path> needed;
-    for (const char* s : {"figure8", "reach", "wrist", "pose_reaching"})
+    for (const char* s : {"figure8", "reach", "elbow", "wrist", "pose_reaching"})
       needed.push_back(scenarios / f.name / (std::string(s) + ".yaml"));
-    for (const char* s : {"reach_", "wrist_", "pose_reaching_"})
+    for (const char* s : {"reach_", "elbow_", "wrist_", "pose_reaching_"})
       needed.push_back(scenarios / "report" / (s + f.name + ".yaml"));
     if (!paper) needed.push_back(scenarios / "report" / ("robot_" + f.name + ".yaml"));
     std::string missing;
@@ -43,7 +43,7 @@ std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::ve
   for (const auto& r : robots)
     if (r.figure8_sweep != "solvers")
       out.emplace_back(r.figure8_sweep, (scenarios / "report" / (r.figure8_sweep + ".yaml")).string());
-  for (const char* path : {"reach", "wrist", "pose_reaching"})
+  for (const char* path : {"reach", "elbow", "wrist", "pose_reaching"})
     for (const auto& r : robots)
       out.emplace_back(path + ("_" + r.folder.name), (scenarios / "report" / (path + ("_" + r.folder.name) + ".yaml")).string());
   return out;
@@ -74,7 +74,7 @@ std::string robots_json(const std::vector<ReportRobot>& robots, const std::vecto
 
 std::vector<SingularRun> load_singular_scenarios(const std::vector<ReportRobot>& robots, const fs::path& scenarios) {
   std::vector<SingularRun> out;
-  for (const char* path : {"reach", "wrist"})
+  for (const char* path : {"reach", "elbow", "wrist"})
     for (const auto& r : robots)
       out.push_back({path, r.folder.name, load_scenario((scenarios / r.folder.name / (path + std::string(".yaml"))).string())});
   return out;

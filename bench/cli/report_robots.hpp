@@ -28,8 +28,8 @@ std::vector<ReportRobot> report_robots(const std::filesystem::path& models, cons
 std::vector<std::pair<std::string, std::string>> robot_sweep_files(const std::vector<ReportRobot>& robots,
                                                                    const std::filesystem::path& scenarios);
 // DATA/robots.json for scripts/report_robots.py: [{"robot", "title", "figure8_sweep"}, ...].
-// scenarios/<robot>/reach.yaml and wrist.yaml per robot, loaded and checked, and the solvers whose
-// traces the report keeps (DIR/data/<path>/<robot>/<solver>/, path = reach or wrist).
+// scenarios/<robot>/reach.yaml, elbow.yaml and wrist.yaml per robot, loaded and checked, and the solvers whose
+// traces the report keeps (DIR/data/<path>/<robot>/<solver>/, path = reach, elbow or wrist).
 struct SingularRun {
   std::string path, robot;
   Scenario scenario;
