@@ -268,6 +268,8 @@ def main(argv):
                     (C["iterations"], C["dt"], C["err"], C["peak"], C["status"]))
         pos = Sweep(os.path.join(D, "posture", "sweep.csv"),
                     ("initial_posture", C["err"], C["peak"], C["status"]))
+        rdl = Sweep(os.path.join(D, "robot_delay", "sweep.csv"),
+                    ("dynamic.delay_steps", C["solver"], C["err"], C["status"]))
         manifest = load_json(os.path.join(D, "manifest.json"))
         scen_files = manifest.get("scenarios", {})
         if not isinstance(scen_files, dict) or "kinematic" not in scen_files:
@@ -597,11 +599,28 @@ def main(argv):
           % ("yes" if ratio >= 3 else "no", ratio))
     rd, rk, rs = S(dq, "err"), S(kq, "err"), S(sq, "err")
     rdd, rkd = S(dd, "err"), S(kd, "err")
+    # robot/kinematic over the servo's command delay (the other servo figures as the scene has them)
+    by_delay = {}
+    for r in rdl.rows:
+        d_, sn = int(float(rdl.get(r, "dynamic.delay_steps"))), rdl.get(r, C["solver"])
+        by_delay.setdefault(d_, {})[sn] = rdl.get(r, C["err"], float) / (rk if sn == QP else rkd)
+    delays = sorted(by_delay)
+    close = [d_ for d_ in delays if all(v <= 1.1 for v in by_delay[d_].values())]
+    crossing = ("robot/kinematic ≤ 1.1 for both solvers at %s cycles of delay, above it from %s" %
+                (", ".join(map(str, close)), min(d_ for d_ in delays if d_ not in close))
+                if close and len(close) < len(delays) else
+                "≤ 1.1 at every delay of 0-%d cycles" % delays[-1] if close else
+                "above 1.1 at every delay of 0-%d cycles (QP %s, DLS %s)" % (
+                    delays[-1], ", ".join("%.2f" % by_delay[d_].get(QP, float("nan")) for d_ in delays),
+                    ", ".join("%.1f" % by_delay[d_].get(DLS, float("nan")) for d_ in delays)))
     claim("robot's motion close to the simulated one", "not significantly larger (Fig. 8)",
           "QP Δr: LWR joint-impedance robot %s, stiff ideal servo %s, kinematic %s; DLS: robot %s, "
           "kinematic %s" % (mm(rd), mm(rs), mm(rk), mm(rdd), mm(rkd)),
-          "%s: robot/kinematic = %.2f (QP), %.1f (DLS); stiff servo %.3f (yes if ≤ 1.1)"
-          % ("yes" if rd / rk <= 1.1 and rdd / rkd <= 1.1 else "no", rd / rk, rdd / rkd, rs / rk))
+          "%s at the scene's servo figures: robot/kinematic = %.2f (QP), %.1f (DLS); stiff servo %.3f (yes if "
+          "≤ 1.1). The servo's stiffness (1000 N·m/rad), damping (0.7), delay (1 cycle) and encoder noise are "
+          "estimates (ESTIMATE in models/kuka_lwr/scene_servo_published.xml), so this verdict is theirs; over "
+          "the delay (data/robot_delay): %s"
+          % ("yes" if rd / rk <= 1.1 and rdd / rkd <= 1.1 else "no", rd / rk, rdd / rkd, rs / rk, crossing))
     e1 = {i: [p for p in pts if abs(p[0] - 0.001) < 1e-9] for i, pts in dser.items()}
     if e1.get("euler") and e1.get("rk4"):
         ee, er = e1["euler"][0][1], e1["rk4"][0][1]
