@@ -279,11 +279,57 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     TAB(["path", "solver", "robust on", "more robust than pinv (every robot)?", "reasons (clauses that failed)",
          "speed clause judged on (pinv beyond a limit)"], verdicts)
 
+    _posture_variation(D, Sweep, P, TAB, np)
     _stalls(D, metrics, P, np)
     _speed_figure(D, "reach", "fig16_reach_speed", "out to 5 cm beyond the reach and back", save, plt, np, IMG)
     _speed_figure(D, "wrist", "fig17_wrist_speed", "through the wrist alignment and back", save, plt, np, IMG)
     _speed_figure(D, "elbow", "fig18_elbow_speed", "to 0.1 mm inside the reach and back (through the stretched "
                   "elbow)", save, plt, np, IMG)
+
+
+CLAUSE_NAMES = [("left", "bounds"), ("Δr", "tracking"), ("rotation", "rotation"), ("stood", "stall"),
+                ("peak", "speed")]  # robust_on's reasons by their first word
+POSTURE_PATHS = ["reach", "elbow"]  # DATA/<path>_postures_<robot>/ (ikbench report, posture_sweep_files)
+
+
+def _posture_variation(D, Sweep, P, TAB, np):
+    """The rule and its figures over seeded start postures: per path, robot and candidate, in how
+    many postures the rule holds, and the median and range of what it judges."""
+    P("**Over start postures.** One posture per robot and path decides little: pinv's peak moves with "
+      "where its steps land near the singular posture. The reach and elbow paths also run from seeded "
+      "start postures found by inverse kinematics a few cm from r_d(0) (`ikb::place`, the same as "
+      "`ikbench bench`), with pinv, dls, rtk, qp-exact and qp-pdnn; the rule is applied per posture "
+      "(its tracking reference: the best bounded solver of these five). Median (min-max) over the postures:")
+    table = []
+    for path in POSTURE_PATHS:
+        speed = "peak_joint_speed_ratio_reachable" if path == "reach" else "peak_joint_speed_ratio"
+        track = "mean_error_reachable_m" if path == "reach" else "mean_error_m"
+        for robot, name in ROBOTS:
+            sw = Sweep(os.path.join(D, "%s_postures_%s" % (path, robot), "sweep.csv"))
+            by_posture = {}
+            for r in sw.rows:
+                by_posture.setdefault(sw.get(r, "initial_posture"), {})[sw.get(r, "solver")] = {
+                    k: sw.get(r, k, float) for k in RULE_METRICS if sw.has(k)}
+            verdicts = [robust_on(path, rows) for rows in by_posture.values()]
+            pinv = [rows[REF][speed] for rows in by_posture.values() if REF in rows]
+
+            def spread(vals, fmt):
+                vals = [v for v in vals if math.isfinite(v)]
+                return (fmt % np.median(vals) + " (" + fmt % min(vals) + "-" + fmt % max(vals) + ")") if vals else "-"
+            for c in CANDIDATES:
+                rows = [p[c] for p in by_posture.values() if c in p]
+                holds = sum(1 for v in verdicts if c in v and not v[c])
+                clauses = {}
+                for v in verdicts:
+                    for w in v.get(c, []):
+                        key = next(v_ for k_, v_ in CLAUSE_NAMES if w.startswith(k_))
+                        clauses[key] = clauses.get(key, 0) + 1
+                table.append([path, name, c, "%d of %d" % (holds, len(rows)),
+                              spread([1e3 * m[track] for m in rows], "%.1f"), spread([m[speed] for m in rows], "%.2f"),
+                              spread(pinv, "%.2f"), "%.2f" % max(m["longest_stall_s"] for m in rows),
+                              ", ".join("%s (%d)" % kv for kv in sorted(clauses.items(), key=lambda kv: -kv[1])) or "-"])
+    TAB(["path", "robot", "solver", "rule holds in", "Δr [mm]", "peak θ̇ᵢ/θ̇maxᵢ", "pinv's peak", "longest stall [s]",
+         "failed clauses (postures)"], table)
 
 
 def _stalls(D, metrics, P, np):

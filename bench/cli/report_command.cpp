@@ -181,9 +181,13 @@ int report_command(const ReportOptions& o) {
   const std::vector<ReportRobot> robots = report_robots(source / "models", scenarios, kin.model);
   const auto robot_sweeps = robot_sweep_files(robots, scenarios);
   sweep_files.insert(sweep_files.end(), robot_sweeps.begin(), robot_sweeps.end());
+  const std::vector<SingularRun> singular = load_singular_scenarios(robots, scenarios);
+  // the singular paths from seeded start postures: sweep files written to a scratch folder
+  const ScratchDir posture_files(fs::temp_directory_path() / ("ikb-report" + temp_suffix()));
+  const auto posture_sweeps = posture_sweep_files(singular, posture_files.path());
+  sweep_files.insert(sweep_files.end(), posture_sweeps.begin(), posture_sweeps.end());
   std::vector<Sweep> sweeps;
   for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));  // `solver: [all]`: plug-ins too
-  const std::vector<SingularRun> singular = load_singular_scenarios(robots, scenarios);
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
   model.site_id(kin.site);
   if (stiff.model != kin.model || lim.model != kin.model)

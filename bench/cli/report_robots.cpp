@@ -2,10 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ikb/place/placement.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/sim/robot_model.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <cstdio>
 
 namespace ikb::cli {
@@ -83,6 +85,55 @@ std::vector<SingularRun> load_singular_scenarios(const std::vector<ReportRobot>&
 const std::vector<std::string>& singular_trace_solvers() {
   static const std::vector<std::string> solvers{"pinv", "dls", "qp-exact", "qp-pdnn"};
   return solvers;
+}
+
+namespace {
+
+// A YAML single-quoted scalar's body: ' doubled.
+std::string yaml_quoted(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> posture_sweep_files(const std::vector<SingularRun>& runs,
+                                                                    const fs::path& folder) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& run : runs) {
+    if (run.path == "wrist") continue;  // its path is built around its own posture (design_wrist)
+    const Scenario& sc = run.scenario;
+    const auto model = shared_model(sc.model);
+    PlacedPath path;
+    path.name = run.path;
+    path.family = PathFamily::stretch;
+    path.type = sc.trajectory_type;
+    path.params = sc.trajectory_params;
+    path.duration = sc.duration;
+    path.approach = sc.approach_duration;
+    PlaceOptions options;
+    options.postures = kSingularPostures;
+    place_detail::find_postures(path, *model, model->site_id(sc.site), options);
+    std::string yaml = "# ikbench report: " + run.path + " of " + run.robot + " from " +
+                       std::to_string(path.postures.size()) + " seeded start postures (ikb::place)\nscenario: '" +
+                       yaml_quoted(fs::absolute(sc.file).lexically_normal().string()) + "'\ngrid:\n  initial_posture:\n";
+    for (const JointVec& q : path.postures) {
+      yaml += "    - [";
+      for (int j = 0; j < q.size(); ++j) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%s%.6f", j ? ", " : "", q(j));
+        yaml += b;
+      }
+      yaml += "]\n";
+    }
+    yaml += "  solver: [pinv, dls, rtk, qp-exact, qp-pdnn]\n";
+    const std::string name = run.path + "_postures_" + run.robot;
+    const fs::path file = folder / (name + ".yaml");
+    std::ofstream(file) << yaml;
+    out.emplace_back(name, file.string());
+  }
+  return out;
 }
 
 }  // namespace ikb::cli
