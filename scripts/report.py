@@ -33,6 +33,7 @@ SUMMARY_KEYS = ["solver", "scenario", "k", "dt", "duration", "steps", "mean_erro
                 "mean_kinetic_energy_true", "completed_s"]
 QP, DLS, EXACT = "qp-pdnn", "dls", "qp-exact"
 UNSTABLE_M = 0.10   # Δr above this (m) counts as unstable in the γ × μp grid
+MUCH_LOWER = 0.75   # "much lower" kinetic energy: QP/DLS at most this (a cut of a quarter)
 PAPER_DR_M = 0.01   # the paper's "Δr < 1 cm" (section 4.3)
 PAPER_PEAK_M = 0.04  # the paper's "peaks ≈ 4 cm" (Fig. 7)
 PAPER_DLS_M = 0.001  # the paper's "DLS error ≈ 1 mm"
@@ -571,8 +572,10 @@ def main(argv):
     kt = (S(kq, "ke_true"), S(kd, "ke_true"))
     claim("kinetic energy lower with the QP", "much lower (Fig. 5)",
           "paper H: %.4f vs %.4f J; true M(θ): %.4f vs %.4f J" % (kh + kt),
-          "%s: QP/DLS = %.2f (H), %.2f (M(θ)) (yes if both < 1)"
-          % ("yes" if kh[0] < kh[1] and kt[0] < kt[1] else "no", kh[0] / kh[1], kt[0] / kt[1]))
+          "lower: %s, QP/DLS = %.2f (H), %.2f (M(θ)) (yes if both < 1); much lower: %s (yes if both ≤ %.2f, a "
+          "cut of a quarter or more: the paper gives no number, so this threshold is the report's)"
+          % ("yes" if kh[0] < kh[1] and kt[0] < kt[1] else "no", kh[0] / kh[1], kt[0] / kt[1],
+             "yes" if kh[0] <= MUCH_LOWER * kh[1] and kt[0] <= MUCH_LOWER * kt[1] else "no", MUCH_LOWER))
     mono, desc = 0, []
     for (mode, solver), pts in sorted(series.items()):
         pts = sorted(pts)
