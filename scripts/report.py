@@ -269,8 +269,8 @@ def main(argv):
                     (C["iterations"], C["dt"], C["err"], C["peak"], C["status"]))
         pos = Sweep(os.path.join(D, "posture", "sweep.csv"),
                     ("initial_posture", C["err"], C["peak"], C["status"]))
-        rdl = Sweep(os.path.join(D, "robot_delay", "sweep.csv"),
-                    ("dynamic.delay_steps", C["solver"], C["err"], C["status"]))
+        rsv = Sweep(os.path.join(D, "robot_servo", "sweep.csv"),
+                    ("dynamic.stiffness_scale", "dynamic.delay_steps", C["solver"], C["err"], C["status"]))
         manifest = load_json(os.path.join(D, "manifest.json"))
         scen_files = manifest.get("scenarios", {})
         if not isinstance(scen_files, dict) or "kinematic" not in scen_files:
@@ -602,27 +602,28 @@ def main(argv):
           % ("yes" if ratio >= 3 else "no", ratio))
     rd, rk, rs = S(dq, "err"), S(kq, "err"), S(sq, "err")
     rdd, rkd = S(dd, "err"), S(kd, "err")
-    # robot/kinematic over the servo's command delay (the other servo figures as the scene has them)
-    by_delay = {}
-    for r in rdl.rows:
-        d_, sn = int(float(rdl.get(r, "dynamic.delay_steps"))), rdl.get(r, C["solver"])
-        by_delay.setdefault(d_, {})[sn] = rdl.get(r, C["err"], float) / (rk if sn == QP else rkd)
-    delays = sorted(by_delay)
-    close = [d_ for d_ in delays if all(v <= 1.1 for v in by_delay[d_].values())]
-    crossing = ("robot/kinematic ≤ 1.1 for both solvers at %s cycles of delay, above it from %s" %
-                (", ".join(map(str, close)), min(d_ for d_ in delays if d_ not in close))
-                if close and len(close) < len(delays) else
-                "≤ 1.1 at every delay of 0-%d cycles" % delays[-1] if close else
-                "above 1.1 at every delay of 0-%d cycles (QP %s, DLS %s)" % (
-                    delays[-1], ", ".join("%.2f" % by_delay[d_].get(QP, float("nan")) for d_ in delays),
-                    ", ".join("%.1f" % by_delay[d_].get(DLS, float("nan")) for d_ in delays)))
+    # robot/kinematic over the servo's stiffness and command delay (data/robot_servo)
+    servo = {}
+    for r in rsv.rows:
+        key = (float(rsv.get(r, "dynamic.stiffness_scale")), int(float(rsv.get(r, "dynamic.delay_steps"))))
+        sn = rsv.get(r, C["solver"])
+        servo.setdefault(key, {})[sn] = rsv.get(r, C["err"], float) / (rk if sn == QP else rkd)
+    close = sorted(k_ for k_, v in servo.items() if all(x <= 1.1 for x in v.values()))
+    best_qp = min(servo.items(), key=lambda kv: kv[1].get(QP, float("inf")))
+    best_dls = min(servo.items(), key=lambda kv: kv[1].get(DLS, float("inf")))
+    crossing = ("robot/kinematic ≤ 1.1 for both solvers at (stiffness ×, delay) %s" %
+                ", ".join("(%g, %d)" % k_ for k_ in close) if close else
+                "≤ 1.1 nowhere in the grid (stiffness × 1, 4, 16; delay 0 or 2 cycles): the closest QP is %.2f "
+                "(stiffness × %g, delay %d), DLS %.1f (× %g, delay %d); DLS's kinematic Δr is %s, so any servo lag "
+                "is many times it" % (best_qp[1][QP], best_qp[0][0], best_qp[0][1], best_dls[1][DLS], best_dls[0][0],
+                                      best_dls[0][1], mm(rkd)))
     claim("robot's motion close to the simulated one", "not significantly larger (Fig. 8)",
           "QP Δr: LWR joint-impedance robot %s, stiff ideal servo %s, kinematic %s; DLS: robot %s, "
           "kinematic %s" % (mm(rd), mm(rs), mm(rk), mm(rdd), mm(rkd)),
           "%s at the scene's servo figures: robot/kinematic = %.2f (QP), %.1f (DLS); stiff servo %.3f (yes if "
           "≤ 1.1). The servo's stiffness (1000 N·m/rad), damping (0.7), delay (1 cycle) and encoder noise are "
           "estimates (ESTIMATE in models/kuka_lwr/scene_servo_published.xml), so this verdict is theirs; over "
-          "the delay (data/robot_delay): %s"
+          "the servo's stiffness and delay (data/robot_servo): %s"
           % ("yes" if rd / rk <= 1.1 and rdd / rkd <= 1.1 else "no", rd / rk, rdd / rkd, rs / rk, crossing))
     e1 = {i: [p for p in pts if abs(p[0] - 0.001) < 1e-9] for i, pts in dser.items()}
     if e1.get("euler") and e1.get("rk4"):

@@ -194,6 +194,26 @@ TEST(PublishedServo, TheLwrJointImpedanceRobotDepartsFromTheSimulation) {
   }
 }
 
+// dynamic.stiffness_scale: a servo 16 times as stiff (damping × 4) follows its command closer
+// (smaller joint error one control period after the command), on a model copy of its own: the
+// shared model is untouched and a run at scale 1 gives the published servo's result bit for bit.
+TEST(PublishedServo, AStifferServoFollowsCloser) {
+  Scenario robot = load_scenario(IKB_SOURCE_DIR "/scenarios/figure8_robot_lwr.yaml");
+  robot.duration = 2;
+  robot.validate();
+  const RobotModel lwr(robot.model);
+  const Summary before = run(robot, lwr, "dls").summary;
+  Scenario stiffer = robot;
+  stiffer.dynamic.stiffness_scale = 16;
+  stiffer.validate();
+  const Summary s = run(stiffer, lwr, "dls").summary;
+  const Summary again = run(robot, lwr, "dls").summary;
+  EXPECT_LT(s.metric("servo_max_joint_error_rad"), 0.5 * before.metric("servo_max_joint_error_rad"));
+  EXPECT_LT(s.metric("mean_error_m"), before.metric("mean_error_m"));
+  for (const char* m : {"mean_error_m", "max_error_m", "mean_kinetic_energy", "servo_max_joint_error_rad"})
+    EXPECT_EQ(again.metric(m), before.metric(m)) << m;  // the shared model was not changed
+}
+
 TEST(DynamicMode, RejectsTheAccelerationLevelAndModelsWithoutServos) {
   Scenario sc = load_scenario(IKB_SOURCE_DIR "/scenarios/figure8_robot.yaml");
   const RobotModel model(sc.model);

@@ -3,7 +3,7 @@
 //   DIR/data/dynamic/<solver>/{trace.csv,summary.json}     figure8_robot_lwr.yaml (published servo)
 //   DIR/data/dynamic_stiff/qp-pdnn/{trace.csv,summary.json} figure8_robot.yaml (stiff ideal servo)
 //   DIR/data/limit/<solver>/{trace.csv,summary.json}       figure8_limit.yaml, qp-pdnn and dls
-//   DIR/data/{sweep_k,solvers,gamma_mu,dt,lag,steps_dt,posture,robot_delay}/{sweep.csv,sweep_timing.csv}
+//   DIR/data/{sweep_k,solvers,gamma_mu,dt,lag,steps_dt,posture,robot_servo}/{sweep.csv,sweep_timing.csv}
 //                                                          scenarios/report/*.yaml (solvers/: plus
 //                                                          the --plugin solvers, Figs. 10 and 13)
 //   DIR/data/renders/<solver>/still.png (+ <solver>.mp4 with --video)
@@ -170,7 +170,7 @@ int report_command(const ReportOptions& o) {
       {"lag", (scenarios / "report" / "lag.yaml").string()},
       {"steps_dt", (scenarios / "report" / "steps_dt.yaml").string()},
       {"posture", (scenarios / "report" / "posture.yaml").string()},
-      {"robot_delay", (scenarios / "report" / "robot_delay.yaml").string()}};
+      {"robot_servo", (scenarios / "report" / "robot_servo.yaml").string()}};
   const std::vector<std::string> pair{"qp-pdnn", "dls"};
 
   // Load and validate every scenario and sweep (InputError names the file and field).

@@ -151,8 +151,20 @@ void RobotData::gravity_torque(const JointVec& theta, JointVec& tau) {
 }
 
 void RobotData::set_timestep(double h) {
-  own_model_.reset(mj_copyModel(nullptr, model_.mj()));
+  if (!own_model_) own_model_.reset(mj_copyModel(nullptr, model_.mj()));
   own_model_->opt.timestep = h;
+}
+
+void RobotData::scale_servos(double scale) {
+  if (!own_model_) own_model_.reset(mj_copyModel(nullptr, model_.mj()));
+  mjModel* mm = own_model_.get();
+  const double root = std::sqrt(scale);
+  for (int i = 0; i < mm->nu; ++i) {
+    mm->actuator_gainprm[mjNGAIN * i] *= scale;      // kp
+    mm->actuator_biasprm[mjNBIAS * i + 1] *= scale;  // −kp
+    mm->actuator_biasprm[mjNBIAS * i + 2] *= root;   // −kv
+  }
+  for (int i = 0; i < mm->ntendon; ++i) mm->tendon_damping[i] *= root;
 }
 
 double RobotData::timestep() const { return m()->opt.timestep; }

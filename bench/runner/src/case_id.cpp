@@ -138,6 +138,8 @@ std::string case_canonical_text(const Scenario& s, const std::string& solver) {
   line(out, "mode", s.mode == Mode::dynamic ? "dynamic" : "kinematic");
   line(out, "dynamic.noise_std", s.dynamic.noise_std);
   line(out, "dynamic.delay_steps", static_cast<double>(s.dynamic.delay_steps));
+  if (s.dynamic.stiffness_scale != 1)  // absent at its default: earlier case ids stay valid
+    line(out, "dynamic.stiffness_scale", s.dynamic.stiffness_scale);
   line(out, "dynamic.substeps", static_cast<double>(s.dynamic.substeps));
   line(out, "seed", std::to_string(s.seed));
   const PositionSolverEntry* position = find_position_solver(solver);

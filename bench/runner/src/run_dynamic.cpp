@@ -31,6 +31,7 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
   RobotData kin(model);      // kinematics at the measured and the noisy θ, gravity torque
   RobotData physics(model);  // the simulated robot: mj_step only
   physics.set_timestep(sc.dt / dyn.substeps);
+  if (dyn.stiffness_scale != 1) physics.scale_servos(dyn.stiffness_scale);
   if (!physics.has_joint_servos())
     throw InputError(sc.file + ": model: mode: dynamic needs one joint-position servo per joint in '" +
                      model.path() + "' (<general> actuator i on joint i, gaintype fixed, biastype "

@@ -201,6 +201,8 @@ void Scenario::validate() const {
     fail(*this, "dynamic.noise_std", "must be a finite number >= 0 (rad)");
   if (dynamic.delay_steps < 0 || dynamic.delay_steps > 10000)
     fail(*this, "dynamic.delay_steps", "must be an integer in [0, 10000]");
+  if (!std::isfinite(dynamic.stiffness_scale) || dynamic.stiffness_scale <= 0 || dynamic.stiffness_scale > 1e6)
+    fail(*this, "dynamic.stiffness_scale", "must be a finite number in (0, 1e6]");
   if (dynamic.substeps < 1 || dynamic.substeps > 1000)
     fail(*this, "dynamic.substeps", "must be an integer in [1, 1000]");
   if (mode == Mode::dynamic && level == Level::acceleration)
@@ -456,6 +458,8 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
     long long delay = s.dynamic.delay_steps, substeps = s.dynamic.substeps;
     d.integer("delay_steps", delay, 0, 10000);
     d.integer("substeps", substeps, 1, 1000);
+    d.number("stiffness_scale", s.dynamic.stiffness_scale, [](double v) { return v > 0 && v <= 1e6; },
+             "a finite number in (0, 1e6] (× the scene's servo stiffness)");
     s.dynamic.delay_steps = static_cast<int>(delay);
     s.dynamic.substeps = static_cast<int>(substeps);
     d.finish();

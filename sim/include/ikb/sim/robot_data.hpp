@@ -61,6 +61,10 @@ class RobotData {
   // Physics step h, s: this data gets its own copy of the model with opt.timestep = h (the
   // shared RobotModel stays untouched). Allocates; call once at set-up.
   void set_timestep(double h);
+  // The servos' stiffness (position actuators' kp) × `scale`, their damping (kv and the fixed
+  // tendons' damping, the joint-impedance law's D ∝ √k) × √scale: on this data's own model copy,
+  // at set-up (allocates once).
+  void scale_servos(double scale);
   double timestep() const;
   // qpos = θ, qvel = 0, time 0, controls and applied forces 0, then mj_forward.
   void reset_state(const JointVec& theta);
@@ -98,7 +102,7 @@ class RobotData {
   };
   const mjModel_* m() const;
   const RobotModel& model_;
-  std::unique_ptr<mjModel_, ModelDeleter> own_model_;  // set by set_timestep only
+  std::unique_ptr<mjModel_, ModelDeleter> own_model_;  // set by set_timestep / scale_servos only
   std::unique_ptr<mjData_, Deleter> data_;
   void ensure_com();  // mj_comPos once per set_positions, when needed
   void ensure_kinematics();  // the full mj_kinematics once per set_positions, when needed

@@ -34,6 +34,8 @@ struct DynamicSettings {
   double noise_std = 0.0;  // rad: seeded Gaussian noise on the measured θ the solver sees
   int delay_steps = 0;     // control steps between the solver's command and the servos
   int substeps = 1;        // mj_step calls per control step; physics timestep = Δt / substeps
+  double stiffness_scale = 1.0;  // × the scene's servo stiffness kp; its damping × √ of it (the same
+                                 // normalised damping): the servo figures a scene estimates, swept
 };
 
 // Section 3 of the paper (eqs. 20-26): PD tracking and the acceleration bounds of eq. 26.
