@@ -1,17 +1,8 @@
 #include "case_limits.hpp"
 
-#include <cstdio>
+#include "ikb/core/param_spec.hpp"
 
 namespace ikb::cli {
-namespace {
-
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
-}  // namespace
 
 void add_case_limit_options(CLI::App& command, CaseLimits& limits) {
   command
@@ -28,8 +19,8 @@ void add_case_limit_options(CLI::App& command, CaseLimits& limits) {
 
 std::string case_limit_arguments(const CaseLimits& limits) {
   std::string out;
-  if (limits.case_timeout_s != kDefaultCaseTimeout) out += " --case-timeout " + number(limits.case_timeout_s);
-  if (limits.step_timeout_s != kDefaultStepTimeout) out += " --step-timeout " + number(limits.step_timeout_s);
+  if (limits.case_timeout_s != kDefaultCaseTimeout) out += " --case-timeout " + number_text(limits.case_timeout_s);
+  if (limits.step_timeout_s != kDefaultStepTimeout) out += " --step-timeout " + number_text(limits.step_timeout_s);
   return out;
 }
 
