@@ -182,10 +182,6 @@ int report_command(const ReportOptions& o) {
   const auto robot_sweeps = robot_sweep_files(robots, scenarios);
   sweep_files.insert(sweep_files.end(), robot_sweeps.begin(), robot_sweeps.end());
   const std::vector<SingularRun> singular = load_singular_scenarios(robots, scenarios);
-  // the singular paths from seeded start postures: sweep files written to a scratch folder
-  const ScratchDir posture_files(fs::temp_directory_path() / ("ikb-report" + temp_suffix()));
-  const auto posture_sweeps = posture_sweep_files(singular, posture_files.path());
-  sweep_files.insert(sweep_files.end(), posture_sweeps.begin(), posture_sweeps.end());
   std::vector<Sweep> sweeps;
   for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));  // `solver: [all]`: plug-ins too
   const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
@@ -203,6 +199,16 @@ int report_command(const ReportOptions& o) {
   const fs::path tmp = pub.path();
   const fs::path data = tmp / "data";
   fs::create_directories(data);
+  // the singular paths from seeded start postures (after the output folder is checked: the IK
+  // search takes a while): sweep files kept in DATA/posture_sweeps/, loaded like the others
+  {
+    const fs::path folder = data / "posture_sweeps";
+    fs::create_directories(folder);
+    for (const auto& [name, file] : posture_sweep_files(singular, folder)) {
+      sweep_files.emplace_back(name, file);
+      sweeps.push_back(load_sweep(file));
+    }
+  }
 
   auto step = [&](const std::string& name, const std::string& what, auto&& fn) {
     std::fprintf(stderr, "report: %s ...\n", what.c_str());
@@ -260,7 +266,13 @@ int report_command(const ReportOptions& o) {
   });
 
   // The manifest, before the script (it reads it); paths relative to the source tree.
-  auto rel = [&](const std::string& f) { return json_string(fs::relative(f, source).generic_string()); };
+  // a file of the source tree relative to it; one the report generated (data/posture_sweeps/)
+  // relative to the report's folder
+  auto rel = [&](const std::string& f) {
+    const fs::path in_report = fs::relative(f, tmp);
+    const bool ours = !in_report.empty() && *in_report.begin() != "..";
+    return json_string((ours ? in_report : fs::relative(f, source)).generic_string());
+  };
   {
     std::string m = "{\n  \"scenarios\": {\n";
     m += "    \"kinematic\": " + rel(f_kin) + ",\n";

@@ -114,6 +114,7 @@ std::vector<std::pair<std::string, std::string>> posture_sweep_files(const std::
     path.approach = sc.approach_duration;
     PlaceOptions options;
     options.postures = kSingularPostures;
+    options.attempts = 30 * kSingularPostures;  // the report's budget: 300 descents a path
     place_detail::find_postures(path, *model, model->site_id(sc.site), options);
     std::string yaml = "# ikbench report: " + run.path + " of " + run.robot + " from " +
                        std::to_string(path.postures.size()) + " seeded start postures (ikb::place)\nscenario: '" +

@@ -121,7 +121,7 @@ void find_postures(PlacedPath& path, const RobotModel& model, int site, const Pl
   };
   std::vector<Solution> found;
   // a fixed search for up to 40 postures, so that the first postures do not depend on --postures
-  const int attempts = 30 * std::max(o.postures, 40);
+  const int attempts = o.attempts > 0 ? o.attempts : 30 * std::max(o.postures, 40);
   for (int a = 0; a < attempts; ++a) {
     JointVec q = mid;
     if (a > 0) random_posture(model.limits().lower, model.limits().upper, rng, q);

@@ -42,6 +42,8 @@ struct PlaceOptions {
   int samples = 20000;      // postures sampled for the dexterous region
   int postures = 8;         // start postures per path
   std::uint64_t seed = 1;
+  int attempts = 0;         // IK descents per path (0: 30 × max(postures, 40), so that the first
+                            // postures do not depend on `postures`)
 };
 
 // A path family: how its cases are scored (docs/benchmark.md).
