@@ -4,7 +4,7 @@
 Usage: accuracy_gate.py --build-dir DIR [--ikbench PATH] [--golden FILE] [--jobs N]
        accuracy_gate.py --build-dir DIR --record [--spread-build DIR2 ...]   (record-baselines.sh)
 
-Cases: scenarios/figure8.yaml with every solver of `ikbench list`, and figure8_pose.yaml and
+Cases: scenarios/figure8.yaml with every solver of `ikbench list --json`, and figure8_pose.yaml and
 figure8_mass.yaml with qp-pdnn, qp-exact and dls. Each is run with `ikbench run SCENARIO --solver S
 --out TMP` and its summary.json compared with the golden: the counts (position_limit_violations,
 velocity_limit_violations) and status must be equal; the real metrics (mean_error_m, max_error_m,
@@ -19,7 +19,6 @@ import concurrent.futures
 import datetime
 import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
@@ -45,12 +44,8 @@ SCALE = 1e-6   # values below it (µm, µrad, µJ) are compared on this absolute
 
 
 def solvers_from(ikbench):
-    out = subprocess.run([ikbench, "list"], check=True, capture_output=True, text=True).stdout
-    names = []
-    for line in out.splitlines():
-        m = re.match(r"^\s*([a-z][a-z0-9-]*)\b", line)
-        if m and m.group(1) not in names:
-            names.append(m.group(1))
+    out = subprocess.run([ikbench, "list", "--json"], check=True, capture_output=True, text=True).stdout
+    names = [s["name"] for s in json.loads(out)["solvers"]]
     return names
 
 

@@ -4,7 +4,7 @@
 Usage: cost_gate.py --build-dir DIR [--ikbench PATH] [--baseline FILE] [--record] [--jobs N]
                     [--steps N] [--reps R] [--tolerance 0.03] [--full qp-pdnn,qp-exact,dls]
 
-For every solver that `ikbench list` prints (case SOLVER: solve() alone) and for the full control
+For every solver that `ikbench list --json` names (case SOLVER: solve() alone) and for the full control
 step of a few (case full:SOLVER: kinematics + Jacobian + ṙ + ξ± + solve), runs
     valgrind --tool=callgrind --instr-atstart=no DIR/bin/ikb_cost --steps N --reps R CASE
 which records N figure-eight control steps with dls first (not counted) and then counts the
@@ -21,7 +21,6 @@ import concurrent.futures
 import datetime
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -34,12 +33,8 @@ DEFAULT_FULL = "qp-pdnn,qp-exact,dls,kdl-wdls"
 
 
 def solvers_from(ikbench):
-    out = subprocess.run([ikbench, "list"], check=True, capture_output=True, text=True).stdout
-    names = []
-    for line in out.splitlines():
-        m = re.match(r"^\s*([a-z][a-z0-9-]*)\b", line)
-        if m and m.group(1) not in names:
-            names.append(m.group(1))
+    out = subprocess.run([ikbench, "list", "--json"], check=True, capture_output=True, text=True).stdout
+    names = [s["name"] for s in json.loads(out)["solvers"]]
     if not names:
         sys.exit(f"cost_gate: `{ikbench} list` printed no solvers")
     return names

@@ -30,7 +30,7 @@ add_executable(ikb_tests
   placement_test.cpp)
 target_include_directories(ikb_tests SYSTEM PRIVATE
   ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ikb_tests PRIVATE ikb::place ikb::contract ikb::micro_recorder ikb::runner ikb::trajectories ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco
+target_link_libraries(ikb_tests PRIVATE nlohmann_json::nlohmann_json ikb::place ikb::contract ikb::micro_recorder ikb::runner ikb::trajectories ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco
   ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} yaml-cpp GTest::gtest_main ikb::options)
 target_compile_definitions(ikb_tests PRIVATE
   IKB_SOURCE_DIR="${IKB_SOURCE_DIR}"

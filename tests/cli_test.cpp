@@ -3,6 +3,14 @@
 
 #include "cli_runner.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include "ikb/runner/metrics.hpp"
+#include "ikb/runner/registry.hpp"
+#include "ikb/runner/robots.hpp"
+#include "ikb/runner/scenario_keys.hpp"
+#include "ikb/trajectories/trajectory.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -43,6 +51,35 @@ TEST(Cli, ListNamesEverySolver) {
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("qp-pdnn"), std::string::npos);
   EXPECT_NE(r.output.find("dls"), std::string::npos);
+}
+
+// `list --json` is the catalogs as the code has them (scripts and the generated docs read it).
+TEST(Cli, ListJsonHoldsEveryCatalog) {
+  const Result r = ikbench("list --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json doc = nlohmann::json::parse(r.output);
+  const auto names = [&](const char* list, const char* field) {
+    std::vector<std::string> out;
+    for (const auto& e : doc.at(list)) out.push_back(e.at(field).get<std::string>());
+    return out;
+  };
+  std::vector<std::string> solvers, position, trajectories, robots, metrics, keys;
+  for (const auto* s : ikb::solver_catalog()) solvers.push_back(s->name);
+  for (const auto* s : ikb::position_solver_catalog()) position.push_back(s->name);
+  for (const auto* t : ikb::trajectory_catalog()) trajectories.push_back(t->type);
+  for (const auto& f : ikb::robot_folders(IKB_MODELS_DIR)) robots.push_back(f.name);
+  for (const auto& m : ikb::metric_table()) metrics.push_back(m.key);
+  for (const auto& k : ikb::scenario_keys()) keys.push_back(k.key);
+  EXPECT_EQ(names("solvers", "name"), solvers);
+  EXPECT_EQ(names("position_solvers", "name"), position);
+  EXPECT_EQ(names("trajectories", "type"), trajectories);
+  EXPECT_EQ(names("robots", "name"), robots);
+  EXPECT_EQ(names("metrics", "key"), metrics);
+  EXPECT_EQ(names("scenario_keys", "key"), keys);
+  EXPECT_EQ(doc.at("metrics").at(0).at("unit"), ikb::metric_table()[0].unit);
+  const auto& gamma = doc.at("solvers").at(0).at("params").at(0);  // qp-pdnn's γ
+  EXPECT_EQ(gamma.at("key"), "gamma");
+  EXPECT_EQ(gamma.at("unit"), "1/s");
 }
 
 TEST(Cli, RunWritesTheDesignFormatsAndNoTemporaryFiles) {

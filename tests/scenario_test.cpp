@@ -3,12 +3,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "ikb/runner/registry.hpp"
 #include "test_problems.hpp"
 #include "ikb/core/error.hpp"
 #include "ikb/runner/scenario.hpp"
+#include "ikb/runner/scenario_keys.hpp"
 
 namespace ikb {
 namespace {
@@ -151,6 +154,82 @@ TEST(Scenario, MissingFileIsNamed) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/no/such/scenario.yaml: scenario file not found"), std::string::npos)
         << e.what();
+  }
+}
+
+
+// ---- docs/scenarios.md: the key table, the loader and the page agree ---------------------------
+
+// Every key the loader reads (three scenarios between them open every section) is in
+// scenario_keys(), and every key there is read: a key added to one and not the other fails.
+TEST(ScenarioKeys, TheTableIsWhatTheLoaderReads) {
+  const std::string models = IKB_MODELS_DIR;
+  const fs::path mjcf = write_temp("all_keys_mjcf.yaml", "name: all_keys\nmodel: " + models + R"(/kuka_lwr/scene.xml
+urdf: )" + models + R"(/kuka_lwr/kuka_lwr.urdf
+site: ee
+dt: 0.001
+duration: 1
+max_trace_mb: 100
+seed: 3
+initial_posture: [1.5708, -0.1342, 0.0, 1.6062, 0.0, -0.9773, 0.0]
+approach: {duration: 1}
+trajectory: {type: figure_eight, orientation: {axis: [0, 0, 1], angle: 0.3}}
+tracking_gain: 0.2
+mu_p: 25
+H: paper
+task: pose
+level: velocity
+acceleration: {kp: 100, kd: 20, mu_p: 20, eta_p: 0.9, mu_v: 20, limit: [10, 10, 10, 10, 10, 10, 10]}
+mode: kinematic
+dynamic: {noise_std: 0, delay_steps: 0, substeps: 1, stiffness_scale: 1}
+solvers: [qp-pdnn]
+solver_params: {}
+)");
+  const fs::path reaching = write_temp("all_keys_reaching.yaml", "model: " + models + R"(/kuka_lwr/scene.xml
+task: pose_reaching
+solvers: [qp-exact]
+pose_reaching: {samples: 2, seed: 1, position_tolerance: 1e-5, orientation_tolerance: 1e-5, tolerance: norm,
+                time_limit_s: 0.005, max_iterations: 100, seed_posture: mid, driver: {dt: 0.001, gain: 1000, step_cap: 0.5}}
+)");
+  const fs::path urdf = write_temp("all_keys_urdf.yaml", std::string("robot: ") + IKB_SOURCE_DIR +
+                                                             R"(/tests/data/tree_gripper.urdf
+ee_link: flange
+ee_offset: [0, 0, 0]
+base_link: base_link
+fixed_joints: {finger_left: 0.02}
+initial_posture: [1.5708, 0.0696, 0.0, -1.9231, 0.0, -0.9414, 0.0]
+duration: 1
+)");
+  std::set<std::string> read;
+  for (const fs::path& f : {mjcf, reaching, urdf}) {
+    const std::set<std::string> k = keys_read_by_loader(f.string());
+    read.insert(k.begin(), k.end());
+  }
+  std::set<std::string> listed;
+  for (const auto& k : scenario_keys()) listed.insert(k.key);
+  listed.erase("extends");  // merged by the file reader before the loader sees the tree
+  for (const auto& k : read) {
+    const bool own = (k.rfind("trajectory.", 0) == 0 && k != "trajectory.type" && k != "trajectory.orientation") ||
+                     k.rfind("solver_params.", 0) == 0 ||  // the catalogs' keys (docs/trajectories.md, solvers.md)
+                     k.rfind("fixed_joints.", 0) == 0;     // the URDF's joint names
+    const auto section = listed.lower_bound(k + ".");   // a mapping whose keys are listed
+    if (own || (section != listed.end() && section->rfind(k + ".", 0) == 0)) continue;
+    EXPECT_TRUE(listed.count(k)) << "the loader reads '" << k << "' but scenario_keys() does not list it";
+  }
+  for (const auto& k : listed) EXPECT_TRUE(read.count(k)) << "scenario_keys() lists '" << k << "' but the loader never reads it";
+}
+
+// docs/scenarios.md is the table rendered by scenario_docs(): it cannot drift.
+TEST(ScenarioKeys, DocsFileIsTheRenderedTable) {
+  const fs::path file = IKB_SOURCE_DIR "/docs/scenarios.md";
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string expected = scenario_docs();
+  if (text.str() != expected) {
+    std::ofstream("scenarios.md") << expected;
+    ADD_FAILURE() << file << " differs from scenario_docs(); the current text is in " << fs::absolute("scenarios.md")
+                  << ": copy it there";
   }
 }
 

@@ -1,5 +1,5 @@
 # ikbench — the command-line interface.
-add_executable(ikbench main.cpp bench_command.cpp case_limits.cpp check_solver_command.cpp data_dir.cpp plugin_option.cpp report_command.cpp
+add_executable(ikbench main.cpp bench_command.cpp case_limits.cpp check_solver_command.cpp data_dir.cpp list_command.cpp plugin_option.cpp report_command.cpp
   report_robots.cpp slurm_script.cpp sweep_command.cpp)
 target_link_libraries(ikbench PRIVATE ikb::runner ikb::suite ikb::contract CLI11::CLI11 nlohmann_json::nlohmann_json ikb::options)
 if(IKB_WITH_RENDER)  # `ikbench render` and the report's stills

@@ -26,6 +26,7 @@
 #include "bench_command.hpp"
 #include "case_limits.hpp"
 #include "check_solver_command.hpp"
+#include "list_command.hpp"
 #include "plugin_option.hpp"
 #include "report_command.hpp"
 #include "sweep_command.hpp"
@@ -136,51 +137,6 @@ int render_command(const RenderCliOptions& o) {
   return 0;
 }
 
-// Solvers (name, description; with --params their declared parameters), or the trajectory types,
-// or the position solvers of pose reaching.
-int list_command(bool params, bool trajectories, bool position) {
-  auto print_params = [](const std::vector<ikb::ParamSpec>& specs) {
-    for (const auto& p : specs)
-      std::printf("    %-12s %s; %s%s\n", p.key.c_str(), p.description.c_str(), p.allowed().c_str(),
-                  p.required                  ? ", required"
-                  : p.default_text().empty() ? ", optional"
-                                             : (", default " + p.default_text()).c_str());
-  };
-  if (trajectories) {
-    for (const auto* t : ikb::trajectory_catalog()) {
-      std::printf("%-13s %s\n", t->type.c_str(), t->description.c_str());
-      if (params) print_params(t->params);
-    }
-    std::printf("%-13s %s\n", "orientation", "any type's optional block trajectory.orientation (task: pose): the flange "
-                "turned about one axis and back, R_d = Rot(a, phi(t)) R_start (docs/trajectories.md)");
-    if (params) print_params(ikb::orientation_params());
-    return 0;
-  }
-  if (position) {
-    for (const auto* s : ikb::position_solver_catalog()) {
-      std::printf("%-13s %s\n", s->name.c_str(), s->description.c_str());
-      if (params) {
-        std::printf("    solver_params.%s:\n", s->section_name().c_str());
-        print_params(s->params);
-      }
-    }
-    std::printf("%-13s %s\n", "(velocity)", "every solver of `ikbench list`, iterated on the fixed target "
-                "(pose_reaching.driver: dt, gain, step_cap)");
-    return 0;
-  }
-  for (const auto* s : ikb::solver_catalog()) {
-    std::printf("%-13s %s\n", s->name.c_str(), s->description.c_str());
-    if (params) {
-      std::printf("    bounds: %s; task: %s%s; solver_params.%s:\n",
-                  s->takes_bounds ? "honours xi+-" : "ignores xi+- (theta clamped at the limits)",
-                  s->kind == ikb::SolverKind::exact ? "exact" : s->kind == ikb::SolverKind::damped ? "damped" : "descent",
-                  s->solves_qp ? ", solves the QP" : "", s->section_name().c_str());
-      print_params(s->params);
-    }
-  }
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,12 +177,15 @@ int main(int argc, char** argv) {
   const ikb::cli::SweepCommands sweeps = ikb::cli::add_sweep_commands(app);
   const ikb::cli::BenchCommands benches = ikb::cli::add_bench_commands(app);
 
-  bool list_params = false, list_trajectories = false, list_position = false;
+  ikb::cli::ListOptions list;
   auto* list_cmd = app.add_subcommand("list", "List the solvers with a one-line description");
-  list_cmd->add_flag("--params", list_params, "Also list each one's declared parameters (defaults, ranges, units)");
-  list_cmd->add_flag("--trajectories", list_trajectories, "List the trajectory types instead of the solvers");
-  list_cmd->add_flag("--position", list_position,
+  list_cmd->add_flag("--params", list.params, "Also list each one's declared parameters (defaults, ranges, units)");
+  list_cmd->add_flag("--trajectories", list.trajectories, "List the trajectory types instead of the solvers");
+  list_cmd->add_flag("--position", list.position,
                      "List the position solvers of pose reaching (task: pose_reaching) instead");
+  list_cmd->add_flag("--json", list.json,
+                     "Print everything as one JSON document: solvers and position solvers with their parameters, "
+                     "trajectory types, robots, metrics (key, unit, kind) and scenario keys");
 
   auto* schema_cmd = app.add_subcommand(
       "schema", "Print the summary schema as JSON: run descriptors, statuses and every metric "
@@ -273,7 +232,7 @@ int main(int argc, char** argv) {
   try {
     ikb::cli::load_plugins(plugins);
     if (*run_cmd) return run_command(run);
-    if (*list_cmd) return list_command(list_params, list_trajectories, list_position);
+    if (*list_cmd) return ikb::cli::list_command(list);
     if (*schema_cmd) return std::fputs(ikb::metrics_schema_json().c_str(), stdout) < 0 ? 1 : 0;
     if (const int code = ikb::cli::run_sweep_commands(sweeps, plugins); code >= 0) return code;
     if (const int code = ikb::cli::run_bench_commands(benches, plugins); code >= 0) return code;

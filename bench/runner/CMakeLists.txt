@@ -17,6 +17,7 @@ add_library(ikb_runner
   src/run_checks.cpp
   src/run_dynamic.cpp
   src/scenario.cpp
+  src/scenario_keys.cpp
   src/shard.cpp
   src/step_builder.cpp
   src/sweep.cpp

@@ -15,6 +15,13 @@
 
 namespace ikb {
 
+// While set (scenario_keys.hpp's keys_read_by_loader), every key a YamlFields asks for, dotted
+// from the top of the file: the drift test of docs/scenarios.md.
+inline std::set<std::string>*& yaml_key_log() {
+  static thread_local std::set<std::string>* log = nullptr;
+  return log;
+}
+
 class YamlFields {
  public:
   // `prefix` is the dotted path of this mapping inside the file ("" at the top, "trajectory.").
@@ -29,7 +36,7 @@ class YamlFields {
   }
 
   bool has(const std::string& key) {
-    known_.insert(key);
+    note(key);
     return static_cast<bool>(get(key));
   }
 
@@ -94,7 +101,7 @@ class YamlFields {
   }
 
   YAML::Node child(const std::string& key) {
-    known_.insert(key);
+    note(key);
     return get(key);
   }
 
@@ -118,6 +125,10 @@ class YamlFields {
   const std::string& file() const { return file_; }
 
  private:
+  void note(const std::string& key) {
+    known_.insert(key);
+    if (yaml_key_log()) yaml_key_log()->insert(prefix_ + key);
+  }
   YAML::Node get(const std::string& key) const {
     const YAML::Node& n = node_;  // const lookup: never inserts
     return n[key];
