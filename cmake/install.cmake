@@ -35,6 +35,8 @@ install(DIRECTORY ${CMAKE_BINARY_DIR}/core/include/ DESTINATION ${CMAKE_INSTALL_
 # Data: the binary looks for share/ikbench beside its bin/ (bench/cli/data_dir.cpp).
 set(IKB_INSTALL_DATADIR ${CMAKE_INSTALL_DATAROOTDIR}/ikbench)
 install(DIRECTORY models scenarios DESTINATION ${IKB_INSTALL_DATADIR})
+install(DIRECTORY docs DESTINATION ${IKB_INSTALL_DATADIR})  # the pages the help names
+install(FILES README.md DESTINATION ${IKB_INSTALL_DATADIR})
 install(FILES scripts/report.py scripts/report_robots.py scripts/plot_figures.py scripts/figure_check.py
   DESTINATION ${IKB_INSTALL_DATADIR}/scripts)
 

@@ -116,3 +116,9 @@ set_tests_properties(bench.end_to_end PROPERTIES LABELS bench TIMEOUT 600 PROCES
 add_test(NAME report.verdict_rule COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/tests/report_rule_test.py
   --ikbench $<TARGET_FILE:ikbench> --faulty $<TARGET_FILE:ikb_plugin_faulty>)
 set_tests_properties(report.verdict_rule PROPERTIES LABELS report TIMEOUT 300)
+
+# README.md and docs/*.md: every ikbench / bash scripts/ command runs (long ones marked and
+# skipped), links exist, no machine paths, clock times, hashes or issue numbers, generated blocks
+# current (tests/docs_test.py).
+add_test(NAME docs.pages COMMAND /usr/bin/python3 ${IKB_SOURCE_DIR}/tests/docs_test.py --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(docs.pages PROPERTIES LABELS docs TIMEOUT 900 PROCESSORS 2)

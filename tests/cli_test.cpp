@@ -46,6 +46,27 @@ TEST(Cli, HelpExplainsEveryOption) {
   for (const char* opt : {"--solver", "--out", "scenario"}) EXPECT_NE(run.output.find(opt), std::string::npos) << opt;
 }
 
+// `ikbench --help` and every command's help name the docs page to read, and the page exists.
+TEST(Cli, EveryHelpNamesAnExistingDocsPage) {
+  for (const char* sub : {"", "run ", "render ", "sweep ", "merge ", "place ", "bench ", "list ", "schema ", "report ",
+                          "check-solver "}) {
+    const Result r = ikbench(std::string(sub) + "--help");
+    EXPECT_EQ(r.code, 0) << sub;
+    const std::size_t at = r.output.find("Documentation: ");
+    ASSERT_NE(at, std::string::npos) << "'ikbench " << sub << "--help' names no docs page";
+    std::istringstream words(r.output.substr(at));
+    std::string word;
+    int pages = 0;
+    while (words >> word)
+      if (word.rfind("docs/", 0) == 0) {
+        word = word.substr(0, word.find(".md") + 3);
+        EXPECT_TRUE(fs::is_regular_file(fs::path(IKB_SOURCE_DIR) / word)) << sub << "names " << word;
+        ++pages;
+      }
+    EXPECT_GE(pages, 1) << sub;
+  }
+}
+
 TEST(Cli, ListNamesEverySolver) {
   const Result r = ikbench("list");
   EXPECT_EQ(r.code, 0);

@@ -1,6 +1,8 @@
 // Every bad-input case of a scenario file: one clear message naming the file and the field.
 #include <gtest/gtest.h>
 
+#include "generated_page.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -12,6 +14,7 @@
 #include "ikb/core/error.hpp"
 #include "ikb/runner/scenario.hpp"
 #include "ikb/runner/scenario_keys.hpp"
+#include "ikb/runner/case_id.hpp"
 
 namespace ikb {
 namespace {
@@ -219,18 +222,28 @@ duration: 1
   for (const auto& k : listed) EXPECT_TRUE(read.count(k)) << "scenario_keys() lists '" << k << "' but the loader never reads it";
 }
 
+// Every default the table states as a value is the loader's: setting the key to it gives the same
+// resolved case (the case id hashes every resolved value) as leaving it out.
+TEST(ScenarioKeys, TheStatedDefaultsAreTheLoadersDefaults) {
+  const fs::path base = write_temp("defaults_base.yaml", "model: " + kModel + "\n");
+  const fs::path reaching = write_temp("defaults_reaching.yaml", "model: " + kModel + "\ntask: pose_reaching\nsolvers: [qp-exact]\n");
+  const std::string plain = case_canonical_text(load_scenario(base.string()), "qp-pdnn");
+  const std::string plain_reaching = case_canonical_text(load_scenario(reaching.string()), "qp-exact");
+  int checked = 0;
+  for (const auto& k : scenario_keys()) {
+    if (k.def.empty() || k.def.find(' ') != std::string::npos || k.key == "name" || k.key == "site") continue;  // prose defaults
+    const bool pr = k.key.rfind("pose_reaching.", 0) == 0;
+    const Scenario s = load_scenario_with(pr ? reaching.string() : base.string(), {{k.key, k.def}});
+    EXPECT_EQ(case_canonical_text(s, pr ? "qp-exact" : "qp-pdnn"), pr ? plain_reaching : plain)
+        << k.key << ": the stated default " << k.def << " is not the loader's";
+    ++checked;
+  }
+  EXPECT_GE(checked, 25);
+}
+
 // docs/scenarios.md is the table rendered by scenario_docs(): it cannot drift.
 TEST(ScenarioKeys, DocsFileIsTheRenderedTable) {
-  const fs::path file = IKB_SOURCE_DIR "/docs/scenarios.md";
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string expected = scenario_docs();
-  if (text.str() != expected) {
-    std::ofstream("scenarios.md") << expected;
-    ADD_FAILURE() << file << " differs from scenario_docs(); the current text is in " << fs::absolute("scenarios.md")
-                  << ": copy it there";
-  }
+  test::expect_generated_page("scenarios.md", scenario_docs(), "scenario_docs()");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // bad-parameter errors; then the orientation path any type can carry.
 #include <gtest/gtest.h>
 
+#include "generated_page.hpp"
+
 #include <Eigen/Geometry>  // cross
 #include <cmath>
 #include <filesystem>
@@ -134,16 +136,7 @@ TEST(TrajectoryCatalog, ListsTheTypesAndFindsThem) {
 
 // docs/trajectories.md is the catalog rendered by trajectory_docs(): it cannot drift.
 TEST(TrajectoryCatalog, DocsFileIsTheRenderedCatalog) {
-  const std::filesystem::path file = IKB_SOURCE_DIR "/docs/trajectories.md";
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string expected = trajectory_docs();
-  if (text.str() != expected) {
-    std::ofstream("trajectories.md") << expected;
-    ADD_FAILURE() << file << " differs from trajectory_docs(); the current text is in "
-                  << std::filesystem::absolute("trajectories.md") << ": copy it there";
-  }
+  test::expect_generated_page("trajectories.md", trajectory_docs(), "trajectory_docs()");
 }
 
 // ---- each type ---------------------------------------------------------------------------------

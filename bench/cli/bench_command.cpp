@@ -73,7 +73,7 @@ PlaceOptions place_options(const BenchCliOptions& o) {
 int place_command(const BenchCliOptions& o) {
   const fs::path dir = o.out.empty() ? fs::path("out") / "place" : fs::path(o.out);
   const RobotSource src = resolve_robot(o, dir / "scenarios");
-  check_robot_fragment(src.fragment, dir);
+  check_robot_fragment(src.fragment, dir, o.robot);
   claim_output_folder(dir, "place");  // after the robot is checked: a bad ROBOT creates nothing
   const Placement p = place_in(src.label, src.fragment, dir, place_options(o));
   std::fputs(placement_summary(p).c_str(), stdout);
@@ -138,7 +138,7 @@ int bench_command(const BenchCliOptions& o) {
                             pose_reaching_solver_names());
     }
   }
-  check_robot_fragment(src.fragment, dir);
+  check_robot_fragment(src.fragment, dir, o.robot);
   claim_output_folder(dir, "bench");  // after the robot and solvers are checked: bad input creates nothing
   const BenchPlan plan = plan_bench(src.label, src.fragment, dir, place_options(o), solvers, position, o.pose_samples);
   std::fputs(placement_summary(plan.placement).c_str(), stdout);

@@ -213,6 +213,22 @@ int main(int argc, char** argv) {
                         "(default: declared defaults, the KUKA LWR)");
   ikb::cli::add_case_limit_options(*check_cmd, check.limits);
 
+  // each command's help names the page of docs/ that explains it (installed in share/ikbench/docs)
+  app.footer("Documentation: docs/getting-started.md (start here); every page is listed in README.md.");
+  const std::pair<CLI::App*, const char*> pages[] = {
+      {run_cmd, "docs/getting-started.md (outputs), docs/scenarios.md (the scenario keys)"},
+      {render_cmd, "docs/getting-started.md (Renders)"},
+      {sweeps.sweep, "docs/studies.md"},
+      {sweeps.merge, "docs/studies.md (Shards and merging)"},
+      {benches.place, "docs/robots.md, docs/benchmark.md (Placement)"},
+      {benches.bench, "docs/benchmark.md, docs/robots.md"},
+      {list_cmd, "docs/solvers.md, docs/trajectories.md"},
+      {schema_cmd, "docs/getting-started.md (What a run writes)"},
+      {report_cmd, "docs/paper.md, docs/reference-report.md"},
+      {check_cmd, "docs/solvers.md (check-solver: the contract)"},
+  };
+  for (const auto& [sub, page] : pages) sub->footer(std::string("Documentation: ") + page);
+
   std::vector<std::string> plugins;
   for (auto* sub : {run_cmd, sweeps.sweep, report_cmd, render_cmd, list_cmd, check_cmd, benches.bench, benches.place})
     ikb::cli::add_plugin_option(*sub, plugins);

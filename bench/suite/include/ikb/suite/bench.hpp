@@ -25,8 +25,10 @@ struct BenchPlan {
 
 // Loads the robot of `robot_fragment` as DIR/scenarios/robot.yaml would, from a scratch folder
 // beside DIR at the same depth (removed after), so that a bad robot (an unknown link, an unreadable
-// URDF) is refused before anything is written. Throws InputError.
-void check_robot_fragment(const std::string& robot_fragment, const std::filesystem::path& dir);
+// URDF) is refused before anything is written. Throws InputError naming `source` (the ROBOT
+// argument as given) rather than the scratch file.
+void check_robot_fragment(const std::string& robot_fragment, const std::filesystem::path& dir,
+                          const std::string& source);
 
 // Writes DIR/scenarios/robot.yaml (`robot_fragment`, YAML text of the robot's keys), loads the
 // robot from it, places the standard paths and writes DIR/place.yaml (`ikbench place`).
