@@ -5,7 +5,7 @@
                     [--limits-deg 170,120,170,120,170,120,170]
                     [--qp-solver qp-pdnn] [--dls-solver dls]
 
-DIR and DIR2 are run folders (DIR/<solver>/trace.csv and summary.json, README "Output").
+DIR and DIR2 are run folders (DIR/<solver>/trace.csv and summary.json, docs/getting-started.md "What a run writes").
 With --limit, Fig. 9 is drawn from DIR3's runs (a scenario whose joints reach their limits)
 instead of DIR's. Importable: scripts/report.py calls main() and load_run() (cached per trace).
 Writes FIGDIR/fig{4,5,6,7,9}_*.{png,svg} and FIGDIR/figures.json (each file and the traces it

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Re-records the regression gates' baselines (README "Regression gates"):
+# Re-records the regression gates' baselines (docs/performance.md "Regression gates"):
 #   bench/baselines/cost.json      callgrind instructions per control step (scripts/cost_gate.py)
 #   bench/baselines/accuracy.json  golden summaries and their tolerances (scripts/accuracy_gate.py)
 # with the release build (the release preset, build/release; or IKB_BUILD_DIR=DIR, configured as

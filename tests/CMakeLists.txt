@@ -103,6 +103,8 @@ set_tests_properties(slurm.bench_array PROPERTIES LABELS slurm TIMEOUT 240 SKIP_
 
 # Plug-ins: the broken one against check-solver, the refused ones against the loader.
 add_subdirectory(plugins)
+# Adding a solver, a trajectory or a robot folder: the throw-away entries of each kind (tests/seams/).
+add_subdirectory(seams)
 # The installed package: examples/my_solver built against a temporary prefix only, then
 # check-solver and a short run with its plug-in from the prefix's binary.
 add_test(NAME install.example COMMAND bash ${IKB_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR}

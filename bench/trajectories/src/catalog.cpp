@@ -1,6 +1,6 @@
 // The trajectory catalog: every type's entry, in the order of the list below. Adding a type =
 // its file in src/ (the class and `const TrajectoryEntry& NAME_entry()`) + one X(NAME) line here
-// (+ the file in CMakeLists.txt).
+// (CMakeLists.txt takes every src/*.cpp).
 #include <algorithm>
 #include <array>
 
@@ -8,12 +8,20 @@
 #include "ikb/trajectories/trajectory.hpp"
 #include "placement.hpp"
 
+// IKB_EXTRA_LIST names a header that adds lines (the seam test's throw-away type, tests/seams/).
+#ifdef IKB_EXTRA_LIST
+#include IKB_EXTRA_LIST
+#endif
+#ifndef IKB_EXTRA_TRAJECTORY_TYPES
+#define IKB_EXTRA_TRAJECTORY_TYPES(X)
+#endif
 #define IKB_TRAJECTORY_TYPES(X) \
   X(figure_eight)               \
   X(circle)                     \
   X(line)                       \
   X(lissajous)                  \
-  X(waypoints)
+  X(waypoints)                  \
+  IKB_EXTRA_TRAJECTORY_TYPES(X)
 
 namespace ikb {
 
