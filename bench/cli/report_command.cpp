@@ -241,9 +241,15 @@ int report_command(const ReportOptions& o) {
     step("sweep_" + name,
          "sweep " + name + " (" + std::to_string(sw.cases.size()) + " cases, " + std::to_string(jobs) + " jobs)",
          [&] {
-           const fs::path d = data / name;
-           prepare_sweep_dir(d);
-           write_sweep(d, sw, run_sweep(sw, jobs, tty));
+           // the engine of `ikbench sweep`: cases in worker processes, a crashing or hanging
+           // (plug-in) solver fails its cases (status failed, failed.csv), not the report
+           SweepRunOptions ro;
+           ro.jobs = jobs;
+           ro.progress = tty;
+           const SweepReport r = run_sweep_in(sw, data / name, ro);
+           if (r.failed_cases)
+             std::fprintf(stderr, "report: sweep %s: %zu of %zu cases failed (data/%s/failed.csv)\n", name.c_str(),
+                          r.failed_cases, sw.cases.size(), name.c_str());
          });
   }
 

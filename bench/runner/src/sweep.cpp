@@ -4,7 +4,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -13,12 +12,10 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <iterator>
 #include <system_error>
-#include <thread>
 
 #include "ikb/core/error.hpp"
 #include "ikb/runner/registry.hpp"
@@ -220,38 +217,6 @@ Sweep load_sweep(const std::string& path) {
 
 namespace {
 
-// Calls work(i) for every i in [0, n) on `jobs` threads (0: one per core), then done() under a
-// lock. The first exception stops the other workers (after their current case) and is rethrown.
-template <class Work, class Done>
-void parallel_cases(std::size_t n, unsigned jobs, Work work, Done done) {
-  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(n, 1)));
-  std::atomic<std::size_t> next{0};
-  std::mutex done_mutex;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= n) return;
-      try {
-        work(i);
-      } catch (...) {
-        std::lock_guard lock(done_mutex);
-        if (!error) error = std::current_exception();
-        next.store(n);
-        return;
-      }
-      std::lock_guard lock(done_mutex);
-      done(i);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
 // Each distinct model of the cases, compiled once (shared_model); an unknown site fails here,
 // before anything runs (the loader has already refused a start outside the limits).
 std::map<std::string, std::shared_ptr<const RobotModel>> case_models(const Sweep& sweep,
@@ -268,52 +233,12 @@ std::map<std::string, std::shared_ptr<const RobotModel>> case_models(const Sweep
 
 }  // namespace
 
-std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress) {
-  const std::size_t n = sweep.cases.size();
-  std::vector<std::size_t> all(n);
-  for (std::size_t i = 0; i < n; ++i) all[i] = i;
-  const auto models = case_models(sweep, all);
-  std::vector<Summary> rows(n);
-  Progress bar(n, progress);
-  std::size_t done = 0;
-  parallel_cases(
-      n, jobs,
-      [&](std::size_t i) {
-        const SweepCase& c = sweep.cases[i];
-        rows[i] = run(c.scenario, *models.at(c.scenario.model), c.solver, {}, TraceMode::none).summary;
-      },
-      [&](std::size_t) { bar.done(++done); });
-  return rows;
-}
-
 std::string sweep_csv(const Sweep& sweep, const std::vector<Summary>& rows) {
   const SweepGrid grid = sweep_grid(sweep);
   std::map<std::string, CaseRecord> records;
   for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i)
     records.emplace(sweep.cases[i].id, record_of(sweep.cases[i].id, rows[i]));
   return sweep_tables(grid, records).csv;
-}
-
-void prepare_sweep_dir(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError(dir.string() + ": cannot create output folder" + (ec ? ": " + ec.message() : ""));
-  const fs::path probe = dir / ".ikb_sweep_probe.tmp";
-  { std::ofstream(probe, std::ios::binary | std::ios::trunc) << ""; }
-  const bool ok = fs::exists(probe, ec);
-  fs::remove(probe, ec);
-  if (!ok) throw InputError(dir.string() + ": output folder is not writable");
-}
-
-void write_sweep(const fs::path& dir, const Sweep& sweep, const std::vector<Summary>& rows) {
-  const SweepGrid grid = sweep_grid(sweep);
-  std::map<std::string, CaseRecord> records;
-  for (std::size_t i = 0; i < rows.size() && i < sweep.cases.size(); ++i)
-    records.emplace(sweep.cases[i].id, record_of(sweep.cases[i].id, rows[i]));
-  const SweepTables t = sweep_tables(grid, records);
-  write_file_atomic(dir / "sweep.csv", t.csv);
-  write_file_atomic(dir / "sweep_timing.csv", t.timing);
 }
 
 SweepGrid sweep_grid(const Sweep& sweep) {

@@ -49,20 +49,10 @@ struct Sweep {
 // file, the grid key and what is wrong (for unknown keys: the valid keys).
 Sweep load_sweep(const std::string& path);
 
-// Runs every case in memory on `jobs` worker threads (0: std::thread::hardware_concurrency()),
-// each with its own solver and RobotData (ikb::run), without traces; one RobotModel per model
-// file, shared read-only. Result i is case i whatever `jobs` is. `progress`: cases done/total,
-// rate and ETA on stderr (a bar on a terminal, else a line per 10 %). Throws on the first failure.
-std::vector<Summary> run_sweep(const Sweep& sweep, unsigned jobs, bool progress = true);
-
-// sweep.csv: the swept keys, the summary's descriptors, then every metric of the table that is
-// not machine-dependent: deterministic, bit-identical for any number of jobs.
+// sweep.csv of these rows (case i's summary at i): the swept keys, the summary's descriptors, then
+// every metric of the table that is not machine-dependent; what run_sweep_in assembles from the
+// case files (a test compares the two).
 std::string sweep_csv(const Sweep& sweep, const std::vector<Summary>& rows);
-// Creates `dir` (InputError if it cannot be created or written to); call before running.
-void prepare_sweep_dir(const std::filesystem::path& dir);
-// DIR/sweep.csv and DIR/sweep_timing.csv (case, swept keys, solver, the machine-dependent
-// metrics), each written atomically.
-void write_sweep(const std::filesystem::path& dir, const Sweep& sweep, const std::vector<Summary>& rows);
 
 // ---- durable sweeps (sweep_dir.hpp): case files, resume, shards ------------------------------
 
