@@ -12,6 +12,8 @@
 // DIR and renamed into place at the end, replacing DIR whole (ikb/runner/publish.hpp); on any
 // failure or SIGINT/SIGTERM the temporary folder is removed, so an existing DIR is left as it was.
 #include "report_command.hpp"
+
+#include <nlohmann/json.hpp>
 #include "report_robots.hpp"
 
 #include "ikb/core/version.hpp"
@@ -61,19 +63,6 @@ constexpr const char* kPython = "/usr/bin/python3";
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else out += c;
-  }
-  return out + "\"";
 }
 
 struct RunTask {
@@ -277,33 +266,23 @@ int report_command(const ReportOptions& o) {
   auto rel = [&](const std::string& f) {
     const fs::path in_report = fs::relative(f, tmp);
     const bool ours = !in_report.empty() && *in_report.begin() != "..";
-    return json_string((ours ? in_report : fs::relative(f, source)).generic_string());
+    return (ours ? in_report : fs::relative(f, source)).generic_string();
   };
   {
-    std::string m = "{\n  \"scenarios\": {\n";
-    m += "    \"kinematic\": " + rel(f_kin) + ",\n";
-    m += "    \"dynamic\": " + rel(f_dyn) + ",\n";
-    m += "    \"dynamic_stiff\": " + rel(f_stiff) + ",\n";
-    m += "    \"limit\": " + rel(f_lim) + "\n  },\n  \"sweeps\": {\n";
-    for (std::size_t i = 0; i < sweep_files.size(); ++i)
-      m += "    " + json_string(sweep_files[i].first) + ": " + rel(sweep_files[i].second) +
-           (i + 1 < sweep_files.size() ? ",\n" : "\n");
-    m += "  },\n  \"timings_s\": {\n";
-    for (std::size_t i = 0; i < timings.size(); ++i) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.3f", timings[i].second);
-      m += "    " + json_string(timings[i].first) + ": " + buf + (i + 1 < timings.size() ? ",\n" : "\n");
-    }
-    m += "  },\n  \"jobs\": " + std::to_string(jobs) + ",\n";
-    m += "  \"video\": " + std::string(o.video ? "true" : "false") + ",\n";
-    m += "  \"plugin_solvers\": {";  // name -> "<.so file name> <hash of its bytes>"
-    for (std::size_t i = 0; i < plugin_solver_names().size(); ++i) {
-      const std::string& name = plugin_solver_names()[i];
-      m += (i ? ", " : "") + json_string(name) + ": " + json_string(plugin_origin(name));
-    }
-    m += "},\n";
-    m += "  \"ikbench_version\": " + json_string(ikb::kVersion) + "\n}\n";
-    write_file_atomic(data / "manifest.json", m);
+    using nlohmann::ordered_json;
+    ordered_json m;
+    m["scenarios"] = {{"kinematic", rel(f_kin)}, {"dynamic", rel(f_dyn)}, {"dynamic_stiff", rel(f_stiff)},
+                      {"limit", rel(f_lim)}};
+    ordered_json& sweep_list = m["sweeps"] = ordered_json::object();
+    for (const auto& [name, file] : sweep_files) sweep_list[name] = rel(file);
+    ordered_json& times = m["timings_s"] = ordered_json::object();
+    for (const auto& [name, s] : timings) times[name] = std::round(s * 1000) / 1000;  // ms
+    m["jobs"] = jobs;
+    m["video"] = o.video;
+    ordered_json& plugin_list = m["plugin_solvers"] = ordered_json::object();  // name -> "<.so> <hash>"
+    for (const std::string& name : plugin_solver_names()) plugin_list[name] = plugin_origin(name);
+    m["ikbench_version"] = ikb::kVersion;
+    write_file_atomic(data / "manifest.json", m.dump(2) + "\n");
     write_file_atomic(data / "robots.json", robots_json(robots, singular));
   }
 

@@ -16,6 +16,8 @@
 // Without valgrind the client requests do nothing. Prints one JSON line on stdout:
 //   {"case", "steps" (= N·R), "non_ok", "checksum"} — checksum Σ|θ̇| shows the work was done.
 // --info prints the compiler version, build type and flags the counts depend on.
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -48,15 +50,6 @@
 
 namespace {
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o;
-}
-
 int usage() {
   std::cerr << "usage: ikb_cost [--steps N] [--reps R] [--scenario FILE] SOLVER|full:SOLVER\n"
                "       ikb_cost --info\n";
@@ -78,15 +71,14 @@ int main(int argc, char** argv) {
 #else
       const char* compiler = "unknown";
 #endif
-      std::printf("{\"compiler\": \"%s %s\", \"build_type\": \"%s\", \"flags\": \"%s\", \"callgrind\": %s}\n",
-                  compiler, json_escape(__VERSION__).c_str(), IKB_BUILD_TYPE,
-                  json_escape(IKB_CXX_FLAGS).c_str(),
 #if defined(IKB_HAVE_CALLGRIND)
-                  "true"
+      const bool callgrind = true;
 #else
-                  "false"
+      const bool callgrind = false;
 #endif
-      );
+      const nlohmann::ordered_json j{{"compiler", std::string(compiler) + " " + __VERSION__},
+                                     {"build_type", IKB_BUILD_TYPE}, {"flags", IKB_CXX_FLAGS}, {"callgrind", callgrind}};
+      std::printf("%s\n", j.dump().c_str());
       return 0;
     } else if ((arg == "--steps" || arg == "--reps" || arg == "--scenario") && a + 1 < argc) {
       const std::string v = argv[++a];
@@ -140,8 +132,9 @@ int main(int argc, char** argv) {
     }
     CALLGRIND_STOP_INSTRUMENTATION;
 
-    std::printf("{\"case\": \"%s\", \"steps\": %lld, \"non_ok\": %lld, \"checksum\": %.17g}\n",
-                json_escape(which).c_str(), static_cast<long long>(steps) * reps, non_ok, checksum);
+    const nlohmann::ordered_json j{{"case", which}, {"steps", static_cast<long long>(steps) * reps}, {"non_ok", non_ok},
+                                   {"checksum", checksum}};
+    std::printf("%s\n", j.dump().c_str());
     return std::isfinite(checksum) ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "ikb_cost: " << e.what() << "\n";

@@ -29,7 +29,7 @@ add_library(ikb::runner ALIAS ikb_runner)
 target_include_directories(ikb_runner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_runner PUBLIC ikb::sim ikb::solvers ikb::trajectories
-  PRIVATE yaml-cpp ${CMAKE_DL_LIBS} ikb::options)
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS} ikb::options $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only
 if(IKB_WITH_KDL)  # the registry lists the KDL peers
   target_link_libraries(ikb_runner PRIVATE ikb::kdl_peers)
   target_compile_definitions(ikb_runner PRIVATE IKB_WITH_KDL=1)

@@ -3,6 +3,8 @@
 // the whole run) or written out where it needs more.
 #include "ikb/runner/metrics.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -503,14 +505,6 @@ std::vector<MetricEntry> make_table() {
   return t;
 }
 
-void append_json_string(std::string& out, const std::string& v) {
-  out += '"';
-  for (char c : v) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  out += '"';
-}
 
 }  // namespace
 
@@ -538,31 +532,19 @@ std::vector<double> MetricSet::values() const {
 }
 
 std::string metrics_schema_json() {
-  std::string out = "{\n  \"descriptors\": [\"solver\", \"scenario\", \"trajectory\", \"k\", \"period_s\", \"dt\", "
-                    "\"duration\", \"status\", \"diverged_reason\"],\n  \"statuses\": [";
-  for (int i = 0; i < kStatusCount; ++i) {
-    if (i) out += ", ";
-    append_json_string(out, std::string(to_string(static_cast<Status>(i))));
-  }
-  out += "],\n  \"metrics\": [\n";
-  const auto t = metric_table();
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const MetricEntry& m = t[i];
-    out += "    {\"key\": ";
-    append_json_string(out, m.key);
-    out += ", \"unit\": ";
-    append_json_string(out, m.unit);
-    out += ", \"kind\": ";
-    append_json_string(out, m.kind == MetricKind::count ? "count" : "real");
-    out += ", \"machine_dependent\": ";
-    out += m.machine_dependent ? "true" : "false";
-    out += ", \"gate\": ";
-    append_json_string(out, m.gate == MetricGate::tolerance ? "tolerance" : m.gate == MetricGate::exact ? "exact" : "none");
-    out += ", \"description\": ";
-    append_json_string(out, m.description);
-    out += i + 1 < t.size() ? "},\n" : "}\n";
-  }
-  return out + "  ]\n}\n";
+  using nlohmann::ordered_json;
+  ordered_json statuses = ordered_json::array(), metrics = ordered_json::array();
+  for (int i = 0; i < kStatusCount; ++i) statuses.push_back(std::string(to_string(static_cast<Status>(i))));
+  for (const MetricEntry& m : metric_table())
+    metrics.push_back({{"key", m.key}, {"unit", m.unit}, {"kind", m.kind == MetricKind::count ? "count" : "real"},
+                       {"machine_dependent", m.machine_dependent},
+                       {"gate", m.gate == MetricGate::tolerance ? "tolerance" : m.gate == MetricGate::exact ? "exact" : "none"},
+                       {"description", m.description}});
+  const ordered_json doc{
+      {"descriptors", {"solver", "scenario", "trajectory", "k", "period_s", "dt", "duration", "status", "diverged_reason"}},
+      {"statuses", statuses},
+      {"metrics", metrics}};
+  return doc.dump(2) + "\n";
 }
 
 }  // namespace ikb

@@ -1,6 +1,9 @@
 #include "ikb/runner/output.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -18,31 +21,6 @@ void append(std::string& out, double v) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, res.ptr);
-}
-
-void append_json(std::string& out, const char* key, double v, bool last = false) {
-  out += "  \"";
-  out += key;
-  out += "\": ";
-  if (std::isfinite(v)) append(out, v); else out += "null";
-  out += last ? "\n" : ",\n";
-}
-
-// A string value, escaped; "" is written as null when `empty_is_null`.
-void append_json(std::string& out, const char* key, const std::string& v, bool empty_is_null = false) {
-  out += "  \"";
-  out += key;
-  out += "\": ";
-  if (empty_is_null && v.empty()) {
-    out += "null,\n";
-    return;
-  }
-  out += '"';
-  for (const char c : v) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  out += "\",\n";
 }
 
 [[noreturn]] void io_error(const fs::path& file, const std::string& what) {
@@ -122,27 +100,28 @@ void write_queries_csv(const fs::path& file, const std::vector<QueryRow>& querie
 }
 
 std::string summary_json(const Summary& s) {
-  std::string out = "{\n";
-  append_json(out, "solver", s.solver);
-  append_json(out, "scenario", s.scenario);
-  append_json(out, "trajectory", s.trajectory);
-  append_json(out, "k", s.k);
-  append_json(out, "period_s", s.period_s);
-  append_json(out, "dt", s.dt);
-  append_json(out, "duration", s.duration);
-  append_json(out, "status", s.status);
-  append_json(out, "diverged_reason", s.diverged_reason, true);
-  out += "  \"status_counts\": {";
-  for (int i = 0; i < kStatusCount; ++i) {
-    out += i ? ", \"" : "\"";
-    out += to_string(static_cast<Status>(i));
-    out += "\": " + std::to_string(s.status_counts[static_cast<std::size_t>(i)]);
-  }
-  out += "},\n";
+  using nlohmann::ordered_json;
+  const auto text_or_null = [](const std::string& v) { return v.empty() ? ordered_json() : ordered_json(v); };
+  ordered_json j{{"solver", s.solver}, {"scenario", s.scenario}, {"trajectory", s.trajectory}};
+  j["k"] = s.k;  // NaN (no k) is written as null
+  j["period_s"] = s.period_s;
+  j["dt"] = s.dt;
+  j["duration"] = s.duration;
+  j["status"] = s.status;
+  j["diverged_reason"] = text_or_null(s.diverged_reason);
+  ordered_json& counts = j["status_counts"] = ordered_json::object();
+  for (int i = 0; i < kStatusCount; ++i)
+    counts[std::string(to_string(static_cast<Status>(i)))] = s.status_counts[static_cast<std::size_t>(i)];
   const auto table = metric_table();
-  for (std::size_t i = 0; i < table.size(); ++i)
-    append_json(out, table[i].key.c_str(), s.values.at(i), i + 1 == table.size());
-  return out + "}\n";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const double v = s.values.at(i);
+    // counts as integers (62000, not 62000.0); NaN and ±inf as null
+    if (table[i].kind == MetricKind::count && std::isfinite(v) && std::abs(v) < 9e15)
+      j[table[i].key] = static_cast<long long>(v);
+    else
+      j[table[i].key] = v;
+  }
+  return j.dump(2) + "\n";
 }
 
 void write_run(const fs::path& dir, const RunResult& run) {
