@@ -39,7 +39,7 @@ install(DIRECTORY docs DESTINATION ${IKB_INSTALL_DATADIR})  # the pages the help
 install(FILES README.md DESTINATION ${IKB_INSTALL_DATADIR})
 install(FILES scripts/report.py scripts/report_data.py scripts/report_measures.py scripts/report_figures.py
   scripts/report_findings.py scripts/report_paper.py scripts/report_beyond.py scripts/report_document.py
-  scripts/report_robots.py scripts/plot_figures.py scripts/figure_check.py
+  scripts/report_robots.py scripts/pose_reaching_table.py scripts/plot_figures.py scripts/figure_check.py
   DESTINATION ${IKB_INSTALL_DATADIR}/scripts)
 
 set(ikb_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ikbench)
