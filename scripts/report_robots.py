@@ -174,6 +174,21 @@ def sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
 
 
 def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
+    fig_rows = _every_robot(D, Sweep, load_timing, H, P, TAB)
+    _robots_figure(D, fig_rows, save, plt, np, IMG)
+    metrics = _singular_paths(D, Sweep, load_timing, H, P, TAB)
+    _verdicts(metrics, P, TAB)
+    _posture_variation(D, Sweep, P, TAB, np)
+    _stalls(D, metrics, P, np)
+    _speed_figure(D, "reach", "fig16_reach_speed", "out to 5 cm beyond the reach and back", save, plt, np, IMG)
+    _speed_figure(D, "wrist", "fig17_wrist_speed", "through the wrist alignment and back", save, plt, np, IMG)
+    _speed_figure(D, "elbow", "fig18_elbow_speed", "to 0.1 mm inside the reach and back (through the stretched "
+                  "elbow)", save, plt, np, IMG)
+
+
+def _every_robot(D, Sweep, load_timing, H, P, TAB):
+    """"Every solver on every robot": the table of each robot's figure-eight sweep. Returns
+    {robot: (sweep, _rows)} for the figure."""
     fig_rows = {}
     H(2, "Every solver on every robot")
     P("Every solver of `ikbench list` on each robot's figure-eight (`scenarios/<robot>/figure8.yaml`, "
@@ -194,6 +209,11 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
                           "%.0f" % tm[0], sw.get(r, "status")])
     TAB(["robot", "solver", "Δr [mm]", "peak [mm]", "mean KE [J]", "margin [deg]", "solve ns mean",
          "status"], table)
+    return fig_rows
+
+
+def _robots_figure(D, fig_rows, save, plt, np, IMG):
+    """fig15: Δr and mean KE per solver, one column per robot."""
     solvers = list(fig_rows[ROBOTS[0][0]][1].keys())  # the paper's robot's, first
     fig, axes = plt.subplots(2, len(ROBOTS), figsize=(13, 8.5), sharey="row")
     for col, (robot, name) in enumerate(ROBOTS):
@@ -225,6 +245,10 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     IMG("figures/fig15_robots.png", "Δr (top, log) and mean ½θ̇ᵀHθ̇ (bottom) per solver, one column "
         "per robot (same solvers and colours in every panel).")
 
+
+def _singular_paths(D, Sweep, load_timing, H, P, TAB):
+    """"Robust to singularities?": the paths and one table a path (SINGULAR_PATHS). Returns
+    {path: {robot: {solver: {metric: value}}}} of RULE_METRICS, for the verdicts."""
     H(2, "Robust to singularities?")
     P("The paper's title claim: the QP \"is more robust to singularities\" than pseudo-inverse "
       "methods, on three singular paths per robot. `scenarios/<robot>/reach.yaml` drives the flange along "
@@ -260,6 +284,11 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
                               "%.3f" % sw.get(r, "longest_stall_s", float), "%.3f" % not_ok, sw.get(r, "status")])
         TAB(["robot", "solver", "peak max θ̇ᵢ/θ̇maxᵢ", "peak ‖θ̈‖ [rad/s²]"] + [c[0] for c in cols] +
             ["vel viol rows", "longest stall [s]", "not ok [s]", "status"], table)
+    return metrics
+
+
+def _verdicts(metrics, P, TAB):
+    """The rule (RULE_REASONS) and its verdict per path and candidate over every robot."""
     P("**Verdict per path.** A solver is robust on a singular path, on a robot, when all four hold "
       "(each threshold with its reason):")
     TAB(["clause", "why this threshold"], [[c, r] for c, r in RULE_REASONS])
@@ -278,13 +307,6 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
                              ", ".join(tested) or "none"])
     TAB(["path", "solver", "robust on", "more robust than pinv (every robot)?", "reasons (clauses that failed)",
          "speed clause judged on (pinv beyond a limit)"], verdicts)
-
-    _posture_variation(D, Sweep, P, TAB, np)
-    _stalls(D, metrics, P, np)
-    _speed_figure(D, "reach", "fig16_reach_speed", "out to 5 cm beyond the reach and back", save, plt, np, IMG)
-    _speed_figure(D, "wrist", "fig17_wrist_speed", "through the wrist alignment and back", save, plt, np, IMG)
-    _speed_figure(D, "elbow", "fig18_elbow_speed", "to 0.1 mm inside the reach and back (through the stretched "
-                  "elbow)", save, plt, np, IMG)
 
 
 CLAUSE_NAMES = [("left", "bounds"), ("Δr", "tracking"), ("rotation", "rotation"), ("stood", "stall"),
