@@ -79,8 +79,6 @@ def _line_data(line):
 
 
 def problems(fig):
-    import matplotlib.container as mcontainer
-    import matplotlib.lines as mlines
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     out = []
@@ -89,63 +87,93 @@ def problems(fig):
         is_cbar = ax.get_label() == "<colorbar>"
         if not ax.get_visible() or not (ax.has_data() or is_cbar):
             continue
-        axes_to_check = ("x", "y")
-        if is_cbar:
-            x0, x1 = ax.get_xlim()
-            y0, y1 = ax.get_ylim()
-            axes_to_check = ("y",) if abs(y1 - y0) * ax.bbox.height >= abs(x1 - x0) * ax.bbox.width else ("x",)
-        for which in axes_to_check:
-            axis = ax.xaxis if which == "x" else ax.yaxis
-            labels = _visible_labels(axis, renderer)
-            if not labels:
-                if not is_cbar and not _shares_with_labels(ax, which, fig, renderer):
-                    out.append("%s: %s axis has no tick labels" % (name, which))
-                continue
-            texts = [lb[0] for lb in labels]
-            if len(texts) < 2:
-                out.append("%s: %s axis has only one tick label (%s)" % (name, which, texts[0]))
-            if len(set(texts)) != len(texts):
-                out.append("%s: %s axis repeats tick labels %s" % (name, which, texts))
-            for i in range(len(labels)):
-                for j in range(i + 1, len(labels)):
-                    if _overlap(labels[i][1], labels[j][1], labels[i][2], labels[j][2]):
-                        out.append("%s: %s tick labels %r and %r overlap"
-                                   % (name, which, labels[i][0], labels[j][0]))
+        out += _tick_problems(ax, name, is_cbar, fig, renderer)
         if is_cbar:
             continue
-        for line in ax.get_lines():
-            lab = line.get_label()
-            if lab.startswith("_"):
+        out += _series_problems(ax, name)
+        out += _bar_problems(ax, name)
+        out += _legend_problems(ax, name)
+    return out
+
+
+def _tick_problems(ax, name, is_cbar, fig, renderer):
+    """Missing, single, repeated or overlapping tick labels (of a colour bar: its long axis only)."""
+    out = []
+    axes_to_check = ("x", "y")
+    if is_cbar:
+        x0, x1 = ax.get_xlim()
+        y0, y1 = ax.get_ylim()
+        axes_to_check = ("y",) if abs(y1 - y0) * ax.bbox.height >= abs(x1 - x0) * ax.bbox.width else ("x",)
+    for which in axes_to_check:
+        axis = ax.xaxis if which == "x" else ax.yaxis
+        labels = _visible_labels(axis, renderer)
+        if not labels:
+            if not is_cbar and not _shares_with_labels(ax, which, fig, renderer):
+                out.append("%s: %s axis has no tick labels" % (name, which))
+            continue
+        texts = [lb[0] for lb in labels]
+        if len(texts) < 2:
+            out.append("%s: %s axis has only one tick label (%s)" % (name, which, texts[0]))
+        if len(set(texts)) != len(texts):
+            out.append("%s: %s axis repeats tick labels %s" % (name, which, texts))
+        for i in range(len(labels)):
+            for j in range(i + 1, len(labels)):
+                if _overlap(labels[i][1], labels[j][1], labels[i][2], labels[j][2]):
+                    out.append("%s: %s tick labels %r and %r overlap"
+                               % (name, which, labels[i][0], labels[j][0]))
+    return out
+
+
+def _series_problems(ax, name):
+    """Labelled lines with no finite point in view."""
+    out = []
+    for line in ax.get_lines():
+        lab = line.get_label()
+        if lab.startswith("_"):
+            continue
+        if not _in_view(ax, line):
+            out.append("%s: series %r has no finite point in view" % (name, lab))
+    return out
+
+
+def _bar_problems(ax, name):
+    """Bars on a log axis, all empty, or every one past the top of the view."""
+    import matplotlib.container as mcontainer
+    out = []
+    for cont in ax.containers:
+        if not isinstance(cont, mcontainer.BarContainer):
+            continue
+        lab = cont.get_label() or "bars"
+        if ax.get_yscale() == "log":
+            out.append("%s: bars %r on a log axis" % (name, lab))
+        tops = [p.get_y() + p.get_height() for p in cont.patches]
+        fin = [t for t in tops if math.isfinite(t)]
+        if not fin:
+            out.append("%s: bars %r are all empty" % (name, lab))
+        elif min(fin) >= max(ax.get_ylim()):
+            out.append("%s: every bar of %r reaches the top of the view" % (name, lab))
+    return out
+
+
+def _legend_problems(ax, name):
+    """Legend entries whose lines draw identical data (unless both are marked SAME_DATA_GID)."""
+    import matplotlib.lines as mlines
+    out = []
+    leg = ax.get_legend()
+    if leg is not None:
+        seen = {}
+        texts = [t.get_text() for t in leg.get_texts()]
+        artists = {l.get_label(): l for l in ax.get_lines()}
+        for text in texts:
+            line = artists.get(text)
+            if not isinstance(line, mlines.Line2D):
                 continue
-            if not _in_view(ax, line):
-                out.append("%s: series %r has no finite point in view" % (name, lab))
-        for cont in ax.containers:
-            if not isinstance(cont, mcontainer.BarContainer):
+            key = _line_data(line)
+            if not key[0]:
                 continue
-            lab = cont.get_label() or "bars"
-            if ax.get_yscale() == "log":
-                out.append("%s: bars %r on a log axis" % (name, lab))
-            tops = [p.get_y() + p.get_height() for p in cont.patches]
-            fin = [t for t in tops if math.isfinite(t)]
-            if not fin:
-                out.append("%s: bars %r are all empty" % (name, lab))
-            elif min(fin) >= max(ax.get_ylim()):
-                out.append("%s: every bar of %r reaches the top of the view" % (name, lab))
-        leg = ax.get_legend()
-        if leg is not None:
-            seen = {}
-            texts = [t.get_text() for t in leg.get_texts()]
-            artists = {l.get_label(): l for l in ax.get_lines()}
-            for text in texts:
-                line = artists.get(text)
-                if not isinstance(line, mlines.Line2D):
-                    continue
-                key = _line_data(line)
-                if not key[0]:
-                    continue
-                if key in seen and not (line.get_gid() == SAME_DATA_GID
-                                        and seen[key].get_gid() == SAME_DATA_GID):
-                    out.append("%s: legend entries %r and %r draw identical data"
-                               % (name, seen[key].get_label(), text))
-                seen.setdefault(key, line)
+            if key in seen and not (line.get_gid() == SAME_DATA_GID
+                                    and seen[key].get_gid() == SAME_DATA_GID):
+                out.append("%s: legend entries %r and %r draw identical data"
+                           % (name, seen[key].get_label(), text))
+            seen.setdefault(key, line)
     return out
