@@ -10,6 +10,11 @@ and fig10-13 beyond it), OUT/report.md and OUT/report.html. Every number in the 
 from DATA here. Every file is written under a temporary name and renamed. A missing file or
 column prints one line naming the file on stderr and exits with status 2.
 
+main() reads DATA (report_data.py), has plot_figures.py draw the paper's figures, then report()
+draws the others (report_figures.py, from the numbers of report_measures.py) and writes the
+sections in order: report_findings.py, report_paper.py, report_beyond.py, report_robots.py;
+report_document.py renders them as report.md and report.html.
+
 Runs with Debian's python3 (numpy, matplotlib 3.6).
 """
 
