@@ -329,49 +329,169 @@ Scenario load_scenario_over(const std::string& path, const YAML::Node& file_root
 
 namespace {
 
-Scenario load_from(const std::string& path, const YAML::Node& root) {
-  Scenario s;
-  s.file = path;
-  s.name = fs::path(path).stem().string();
-  YamlFields f(root, path, "");
-  std::string model;
-  f.string("name", s.name);
-  if (f.has("name") && !is_plain_name(s.name))
-    f.fail(f.child("name"), "name", "must be a plain file name (letters, digits, '.', '_', '-', not starting with "
-                                    "'.'): it names the folder out/<name>/, got '" + s.name + "'");
-  std::string robot_urdf;
+// `robot:` (a URDF and its chain keys) or `model:` (an MJCF scene): the model key of `s` and, for a
+// URDF, its chain. Returns the key that named the robot, for messages about the model.
+const char* read_robot(YamlFields& f, const YAML::Node& root, const std::string& path, Scenario& s,
+                       UrdfRobotSpec& urdf_robot) {
+  std::string model, robot_urdf;
   f.string("model", model);
   f.string("robot", robot_urdf);
-  UrdfRobotSpec urdf_robot;
-  if (!robot_urdf.empty()) {
-    // the user's own robot from its URDF alone: the scene is generated (sim/urdf_robot.hpp)
-    if (!model.empty())
-      f.fail(f.child("model"), "model", "give either model: (an MJCF scene) or robot: (a URDF), not both");
-    if (f.has("urdf"))
-      f.fail(f.child("urdf"), "urdf", "not with robot: (the KDL peers read the robot: URDF itself)");
-    urdf_robot.urdf = (fs::path(path).parent_path() / robot_urdf).lexically_normal().string();
-    if (const std::string why = not_a_file(urdf_robot.urdf); !why.empty()) f.fail(f.child("robot"), "robot", why);
-    f.string("ee_link", urdf_robot.ee_link);
-    if (urdf_robot.ee_link.empty())
-      f.fail(f.child("robot"), "ee_link", "required with robot: the URDF link whose frame carries the flange");
-    JointVec offset = JointVec::Zero(3);
-    f.vector("ee_offset", offset, [](double v) { return std::abs(v) <= 100; },
-             "finite numbers within 100 m, the flange in ee_link's frame");
-    urdf_robot.ee_offset = offset;
-    f.string("base_link", urdf_robot.base_link);
-    if (f.has("fixed_joints")) read_fixed_joints(f, path, urdf_robot.fixed_joints);
-    s.model = urdf_model_key(urdf_robot);
-    s.urdf = urdf_robot.urdf;
-    s.ee_link = urdf_robot.ee_link;
-    s.ee_offset = {offset(0), offset(1), offset(2)};
-  } else {
+  if (robot_urdf.empty()) {
     if (model.empty()) f.fail(root, "model", "required: path of the MJCF scene (or robot: a URDF), relative to this file");
     for (const char* key : {"ee_link", "ee_offset", "base_link", "fixed_joints"})
       if (f.has(key)) f.fail(f.child(key), key, "only with robot: (a URDF); a model: scene has its own site and chain");
     s.model = (fs::path(path).parent_path() / model).lexically_normal().string();
     if (const std::string why = not_a_file(s.model); !why.empty()) f.fail(f.child("model"), "model", why);
+    return "model";
   }
-  const char* model_key = robot_urdf.empty() ? "model" : "robot";
+  // the user's own robot from its URDF alone: the scene is generated (sim/urdf_robot.hpp)
+  if (!model.empty()) f.fail(f.child("model"), "model", "give either model: (an MJCF scene) or robot: (a URDF), not both");
+  if (f.has("urdf")) f.fail(f.child("urdf"), "urdf", "not with robot: (the KDL peers read the robot: URDF itself)");
+  urdf_robot.urdf = (fs::path(path).parent_path() / robot_urdf).lexically_normal().string();
+  if (const std::string why = not_a_file(urdf_robot.urdf); !why.empty()) f.fail(f.child("robot"), "robot", why);
+  f.string("ee_link", urdf_robot.ee_link);
+  if (urdf_robot.ee_link.empty())
+    f.fail(f.child("robot"), "ee_link", "required with robot: the URDF link whose frame carries the flange");
+  JointVec offset = JointVec::Zero(3);
+  f.vector("ee_offset", offset, [](double v) { return std::abs(v) <= 100; },
+           "finite numbers within 100 m, the flange in ee_link's frame");
+  urdf_robot.ee_offset = offset;
+  f.string("base_link", urdf_robot.base_link);
+  if (f.has("fixed_joints")) read_fixed_joints(f, path, urdf_robot.fixed_joints);
+  s.model = urdf_model_key(urdf_robot);
+  s.urdf = urdf_robot.urdf;
+  s.ee_link = urdf_robot.ee_link;
+  s.ee_offset = {offset(0), offset(1), offset(2)};
+  return "robot";
+}
+
+// `initial_posture:`: θᵢ = 0, or the middle of joint i's range where 0 lies outside it, by default;
+// within the model's limits.
+void read_initial_posture(YamlFields& f, const RobotModel& robot, Scenario& s) {
+  for (int j = 0; j < s.dof; ++j)
+    if (robot.limits().lower(j) > 0 || robot.limits().upper(j) < 0)
+      s.initial_posture(j) = 0.5 * (robot.limits().lower(j) + robot.limits().upper(j));
+  f.vector("initial_posture", s.initial_posture, any, "finite angles in rad, one per joint of the model");
+  std::string why;
+  if (const int j = outside_limits(s.initial_posture, robot.limits(), why); j >= 0) {
+    const std::string field = "initial_posture[" + std::to_string(j) + "]";
+    const YAML::Node posture = f.child("initial_posture");
+    f.fail(posture[static_cast<std::size_t>(j)], field, why + " in " + s.model);
+  }
+}
+
+// `H:` (eq. 5): paper | identity | mass | n numbers.
+void read_h(YamlFields& f, Scenario& s) {
+  if (!f.has("H") || !f.child("H").IsScalar()) {
+    f.vector("H", s.H_diagonal, positive, "finite numbers > 0, the diagonal of H; or paper, identity, mass");
+    return;
+  }
+  std::string h;
+  f.string("H", h, {"paper", "identity", "mass"});
+  if (h == "paper" && s.dof != 7)
+    f.fail(f.child("H"), "H", "the paper's H is for its 7-joint arm, this model has " + std::to_string(s.dof) +
+                                  " joints: use identity, mass or " + std::to_string(s.dof) + " numbers");
+  if (h == "identity") s.H_diagonal.setOnes();
+  if (h == "mass") s.h_mode = HMode::mass;
+}
+
+// `task:` and what goes with it (`pose_reaching:`; an orientation path needs task: pose).
+void read_task(YamlFields& f, const std::string& path, const YAML::Node& orientation, Scenario& s) {
+  std::string task = "position";
+  f.string("task", task, {"position", "pose", "pose_reaching"});
+  s.task = task == "pose" ? Task::pose : task == "pose_reaching" ? Task::pose_reaching : Task::position;
+  if (f.has("pose_reaching")) {
+    if (s.task != Task::pose_reaching)
+      f.fail(f.child("pose_reaching"), "pose_reaching", "only with task: pose_reaching, got task: " + task);
+    read_pose_reaching(f, path, s.pose_reaching);
+  }
+  if (s.orientation && s.task != Task::pose)
+    f.fail(orientation, "trajectory.orientation",
+           "an orientation path needs task: pose (the position task does not track orientation), got task: " + task);
+}
+
+// `level:` and `acceleration:` (eqs. 20-26).
+void read_level(YamlFields& f, const std::string& path, Scenario& s) {
+  std::string level = "velocity";
+  f.string("level", level, {"velocity", "acceleration"});
+  s.level = level == "acceleration" ? Level::acceleration : Level::velocity;
+  if (!f.has("acceleration")) return;
+  YamlFields a(f.child("acceleration"), path, "acceleration.");
+  AccelerationSettings& acc = s.acceleration;
+  a.number("kp", acc.kp, non_negative, "a finite number >= 0 (1/s^2)");
+  a.number("kd", acc.kd, non_negative, "a finite number >= 0 (1/s)");
+  a.number("mu_p", acc.mu_p, positive, "a finite number > 0 (1/s^2)");
+  a.number("eta_p", acc.eta_p, [](double v) { return v > 0 && v <= 1; }, "a number in (0, 1]");
+  a.number("mu_v", acc.mu_v, positive, "a finite number > 0 (1/s)");
+  a.vector("limit", acc.limit, positive, "finite accelerations > 0 in rad/s^2, one per joint");
+  a.finish();
+}
+
+// `mode:` and `dynamic:`.
+void read_mode(YamlFields& f, const std::string& path, Scenario& s) {
+  std::string mode = "kinematic";
+  f.string("mode", mode, {"kinematic", "dynamic"});
+  s.mode = mode == "dynamic" ? Mode::dynamic : Mode::kinematic;
+  if (!f.has("dynamic")) return;
+  YamlFields d(f.child("dynamic"), path, "dynamic.");
+  d.number("noise_std", s.dynamic.noise_std, non_negative, "a finite number >= 0 (rad)");
+  long long delay = s.dynamic.delay_steps, substeps = s.dynamic.substeps;
+  d.integer("delay_steps", delay, 0, 10000);
+  d.integer("substeps", substeps, 1, 1000);
+  d.number("stiffness_scale", s.dynamic.stiffness_scale, [](double v) { return v > 0 && v <= 1e6; },
+           "a finite number in (0, 1e6] (× the scene's servo stiffness)");
+  s.dynamic.delay_steps = static_cast<int>(delay);
+  s.dynamic.substeps = static_cast<int>(substeps);
+  d.finish();
+}
+
+// What the robot cannot do: H: mass and the dynamic mode without inertias, the dynamic mode
+// without servos (a URDF) or at the acceleration level.
+void check_robot_modes(YamlFields& f, const RobotModel& robot, const Scenario& s) {
+  if (!robot.massless_links().empty()) {  // a URDF without <inertial> there: kinematic, H only
+    const std::string links = "link '" + robot.massless_links().front() + "'" +
+                              (robot.massless_links().size() > 1 ? " (and " + std::to_string(robot.massless_links().size() - 1) + " more)" : "");
+    if (s.h_mode == HMode::mass)
+      f.fail(f.child("H"), "H", "mass needs the links' inertias; " + links + " of " + s.urdf +
+                                    " has no <inertial> (use identity or n numbers)");
+    if (s.mode == Mode::dynamic)
+      f.fail(f.child("mode"), "mode", "dynamic needs the links' masses; " + links + " of " + s.urdf + " has no <inertial>");
+    warn_massless(s.urdf, robot.massless_links());
+  }
+  if (s.mode == Mode::dynamic && !s.ee_link.empty())
+    f.fail(f.child("mode"), "mode", "dynamic needs the joint servos of an MJCF scene; a robot: URDF has none "
+                                    "(use mode: kinematic, or write a scene with <general> servos and give model:)");
+  if (s.mode == Mode::dynamic && s.level == Level::acceleration)
+    f.fail(f.child("mode"), "mode",
+           "the dynamic mode supports level: velocity only (the servos track the integrated joint "
+           "positions); level: acceleration is kinematic only");
+}
+
+// `solvers:` (`all`: the catalog) and `solver_params:`.
+void read_solvers(YamlFields& f, const std::string& path, Scenario& s) {
+  f.string_list("solvers", s.solvers);
+  s.solvers = expand_all_solvers(s.solvers, s.task == Task::pose_reaching);
+  for (const auto& name : s.solvers)
+    if (const std::string bad = not_a_solver_for(name, s.task); !bad.empty()) f.fail(f.child("solvers"), "solvers", bad);
+  if (f.has("solver_params")) {
+    YamlFields p(f.child("solver_params"), path, "solver_params.");
+    read_solver_params(&p, path, s);
+  } else {
+    read_solver_params(nullptr, path, s);
+  }
+}
+
+Scenario load_from(const std::string& path, const YAML::Node& root) {
+  Scenario s;
+  s.file = path;
+  s.name = fs::path(path).stem().string();
+  YamlFields f(root, path, "");
+  f.string("name", s.name);
+  if (f.has("name") && !is_plain_name(s.name))
+    f.fail(f.child("name"), "name", "must be a plain file name (letters, digits, '.', '_', '-', not starting with "
+                                    "'.'): it names the folder out/<name>/, got '" + s.name + "'");
+  UrdfRobotSpec urdf_robot;
+  const char* model_key = read_robot(f, root, path, s, urdf_robot);
   // n and the limits come from the model: every joint-sized key below is checked against them
   const auto robot = [&] {
     try {
@@ -394,17 +514,7 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   long long seed = static_cast<long long>(s.seed);
   f.integer("seed", seed, 0, (1LL << 62));
   s.seed = static_cast<std::uint64_t>(seed);
-  // the default posture: θᵢ = 0, or the middle of joint i's range where 0 lies outside it
-  for (int j = 0; j < n; ++j)
-    if (robot->limits().lower(j) > 0 || robot->limits().upper(j) < 0)
-      s.initial_posture(j) = 0.5 * (robot->limits().lower(j) + robot->limits().upper(j));
-  f.vector("initial_posture", s.initial_posture, any, "finite angles in rad, one per joint of the model");
-  std::string why;
-  if (const int j = outside_limits(s.initial_posture, robot->limits(), why); j >= 0) {
-    const std::string field = "initial_posture[" + std::to_string(j) + "]";
-    const YAML::Node posture = f.child("initial_posture");
-    f.fail(posture[static_cast<std::size_t>(j)], field, why + " in " + s.model);
-  }
+  read_initial_posture(f, *robot, s);
   if (f.has("approach")) {
     YamlFields a(f.child("approach"), path, "approach.");
     a.number("duration", s.approach_duration, non_negative, "a finite number >= 0 (s)");
@@ -413,91 +523,18 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   const YAML::Node orientation = read_trajectory(f, path, s);
   f.number("tracking_gain", s.tracking_gain, non_negative, "a finite number >= 0 (1/s)");
   f.number("mu_p", s.mu_p, positive, "a finite number > 0 (1/s)");
-  if (f.has("H") && f.child("H").IsScalar()) {
-    std::string h;
-    f.string("H", h, {"paper", "identity", "mass"});
-    if (h == "paper" && n != 7)
-      f.fail(f.child("H"), "H", "the paper's H is for its 7-joint arm, this model has " + std::to_string(n) +
-                                    " joints: use identity, mass or " + std::to_string(n) + " numbers");
-    if (h == "identity") s.H_diagonal.setOnes();
-    if (h == "mass") s.h_mode = HMode::mass;
-  } else {
-    f.vector("H", s.H_diagonal, positive, "finite numbers > 0, the diagonal of H; or paper, identity, mass");
-  }
-  std::string task = "position";
-  f.string("task", task, {"position", "pose", "pose_reaching"});
-  s.task = task == "pose" ? Task::pose : task == "pose_reaching" ? Task::pose_reaching : Task::position;
-  if (f.has("pose_reaching")) {
-    if (s.task != Task::pose_reaching)
-      f.fail(f.child("pose_reaching"), "pose_reaching", "only with task: pose_reaching, got task: " + task);
-    read_pose_reaching(f, path, s.pose_reaching);
-  }
-  if (s.orientation && s.task != Task::pose)
-    f.fail(orientation, "trajectory.orientation",
-           "an orientation path needs task: pose (the position task does not track orientation), got task: " + task);
-  std::string level = "velocity";
-  f.string("level", level, {"velocity", "acceleration"});
-  s.level = level == "acceleration" ? Level::acceleration : Level::velocity;
-  if (f.has("acceleration")) {
-    YamlFields a(f.child("acceleration"), path, "acceleration.");
-    AccelerationSettings& acc = s.acceleration;
-    a.number("kp", acc.kp, non_negative, "a finite number >= 0 (1/s^2)");
-    a.number("kd", acc.kd, non_negative, "a finite number >= 0 (1/s)");
-    a.number("mu_p", acc.mu_p, positive, "a finite number > 0 (1/s^2)");
-    a.number("eta_p", acc.eta_p, [](double v) { return v > 0 && v <= 1; }, "a number in (0, 1]");
-    a.number("mu_v", acc.mu_v, positive, "a finite number > 0 (1/s)");
-    a.vector("limit", acc.limit, positive, "finite accelerations > 0 in rad/s^2, one per joint");
-    a.finish();
-  }
-  std::string mode = "kinematic";
-  f.string("mode", mode, {"kinematic", "dynamic"});
-  s.mode = mode == "dynamic" ? Mode::dynamic : Mode::kinematic;
-  if (f.has("dynamic")) {
-    YamlFields d(f.child("dynamic"), path, "dynamic.");
-    d.number("noise_std", s.dynamic.noise_std, non_negative, "a finite number >= 0 (rad)");
-    long long delay = s.dynamic.delay_steps, substeps = s.dynamic.substeps;
-    d.integer("delay_steps", delay, 0, 10000);
-    d.integer("substeps", substeps, 1, 1000);
-    d.number("stiffness_scale", s.dynamic.stiffness_scale, [](double v) { return v > 0 && v <= 1e6; },
-             "a finite number in (0, 1e6] (× the scene's servo stiffness)");
-    s.dynamic.delay_steps = static_cast<int>(delay);
-    s.dynamic.substeps = static_cast<int>(substeps);
-    d.finish();
-  }
-  if (!robot->massless_links().empty()) {  // a URDF without <inertial> there: kinematic, H only
-    const std::string links = "link '" + robot->massless_links().front() + "'" +
-                              (robot->massless_links().size() > 1 ? " (and " + std::to_string(robot->massless_links().size() - 1) + " more)" : "");
-    if (s.h_mode == HMode::mass)
-      f.fail(f.child("H"), "H", "mass needs the links' inertias; " + links + " of " + s.urdf +
-                                    " has no <inertial> (use identity or n numbers)");
-    if (s.mode == Mode::dynamic)
-      f.fail(f.child("mode"), "mode", "dynamic needs the links' masses; " + links + " of " + s.urdf + " has no <inertial>");
-    warn_massless(s.urdf, robot->massless_links());
-  }
-  if (s.mode == Mode::dynamic && !s.ee_link.empty())
-    f.fail(f.child("mode"), "mode", "dynamic needs the joint servos of an MJCF scene; a robot: URDF has none "
-                                    "(use mode: kinematic, or write a scene with <general> servos and give model:)");
-  if (s.mode == Mode::dynamic && s.level == Level::acceleration)
-    f.fail(f.child("mode"), "mode",
-           "the dynamic mode supports level: velocity only (the servos track the integrated joint "
-           "positions); level: acceleration is kinematic only");
-  f.string_list("solvers", s.solvers);
-  s.solvers = expand_all_solvers(s.solvers, s.task == Task::pose_reaching);  // `all`: the catalog
-  for (const auto& name : s.solvers)
-    if (const std::string bad = not_a_solver_for(name, s.task); !bad.empty()) f.fail(f.child("solvers"), "solvers", bad);
-  if (f.has("solver_params")) {
-    YamlFields p(f.child("solver_params"), path, "solver_params.");
-    read_solver_params(&p, path, s);
-  } else {
-    read_solver_params(nullptr, path, s);
-  }
+  read_h(f, s);
+  read_task(f, path, orientation, s);
+  read_level(f, path, s);
+  read_mode(f, path, s);
+  check_robot_modes(f, *robot, s);
+  read_solvers(f, path, s);
   f.finish();
   if (!s.ee_link.empty()) {  // the KDL peers' chain: the URDF's root to ee_link, unless given
     ParamSet& kdl = s.solver_params.find("kdl")->second;
     if (!kdl.given("base")) kdl.set_text("base", read_urdf_arm(urdf_robot).root_link, false);  // base_link or the root
     if (!kdl.given("tip")) kdl.set_text("tip", s.ee_link, false);
   }
-
   if (!urdf.empty()) {
     s.urdf = (fs::path(path).parent_path() / urdf).lexically_normal().string();
     if (const std::string missing = not_a_file(s.urdf); !missing.empty()) f.fail(f.child("urdf"), "urdf", missing);
