@@ -65,6 +65,8 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+using Timings = std::vector<std::pair<std::string, double>>;
+
 struct RunTask {
   const Scenario* scenario;
   const RobotModel* model;
@@ -127,18 +129,27 @@ int run_script(const std::string& script, const fs::path& data, const fs::path& 
   return -1;
 }
 
-}  // namespace
+// Everything the report runs, loaded and validated before anything is written (InputError names
+// the file and the field).
+struct ReportInputs {
+  fs::path source;
+  std::string f_kin, f_dyn, f_stiff, f_lim;
+  Scenario kin, dyn, lim, stiff;
+  const RobotModel* model = nullptr;      // the paper's arm
+  const RobotModel* dyn_model = nullptr;  // the same arm, the published servos
+  std::vector<ReportRobot> robots;
+  std::vector<SingularRun> singular;
+  std::vector<std::pair<std::string, std::string>> sweep_files;  // name, file
+  std::vector<Sweep> sweeps;
+};
 
-int report_command(const ReportOptions& o) {
-  const auto t_start = Clock::now();
-  const fs::path source = data_dir();
-  const fs::path scenarios = source / "scenarios";
-  const char* env_script = std::getenv("IKB_REPORT_SCRIPT");
-  const std::string script =
-      env_script && *env_script ? std::string(env_script) : (source / "scripts" / "report.py").string();
-  const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+const std::vector<std::string>& paper_pair() {
+  static const std::vector<std::string> pair{"qp-pdnn", "dls"};
+  return pair;
+}
 
-  // Everything that can be checked before the ~minute of runs is checked first.
+// The external tools the report needs: checked before the ~minute of runs.
+void check_tools(const ReportOptions& o, const std::string& script) {
   if (access(kPython, X_OK) != 0)
     throw InputError(std::string("report: ") + kPython + " not found (apt-get install python3 python3-matplotlib)");
   if (!fs::is_regular_file(script))
@@ -146,58 +157,136 @@ int report_command(const ReportOptions& o) {
   render::validate(render::RenderOptions{});  // the stills: refused here if built without the renderer
   if (o.video && render::find_ffmpeg().empty())
     throw InputError("report: --video: ffmpeg not found on PATH (apt-get install ffmpeg)");
+}
 
-  const std::string f_kin = (scenarios / "figure8.yaml").string();
-  const std::string f_dyn = (scenarios / "figure8_robot_lwr.yaml").string();
-  const std::string f_stiff = (scenarios / "figure8_robot.yaml").string();
-  const std::string f_lim = (scenarios / "figure8_limit.yaml").string();
-  std::vector<std::pair<std::string, std::string>> sweep_files{
-      {"sweep_k", (scenarios / "report" / "sweep_k.yaml").string()},
-      {"solvers", (scenarios / "report" / "solvers.yaml").string()},
-      {"gamma_mu", (scenarios / "report" / "gamma_mu.yaml").string()},
-      {"dt", (scenarios / "report" / "dt.yaml").string()},
-      {"lag", (scenarios / "report" / "lag.yaml").string()},
-      {"steps_dt", (scenarios / "report" / "steps_dt.yaml").string()},
-      {"posture", (scenarios / "report" / "posture.yaml").string()},
-      {"robot_servo", (scenarios / "report" / "robot_servo.yaml").string()}};
-  const std::vector<std::string> pair{"qp-pdnn", "dls"};
-
-  // Load and validate every scenario and sweep (InputError names the file and field).
-  const auto t_load = Clock::now();
-  Scenario kin = load_scenario(f_kin), dyn = load_scenario(f_dyn), lim = load_scenario(f_lim),
-           stiff = load_scenario(f_stiff);
+ReportInputs load_inputs(const fs::path& source) {
+  ReportInputs in;
+  in.source = source;
+  const fs::path scenarios = source / "scenarios";
+  in.f_kin = (scenarios / "figure8.yaml").string();
+  in.f_dyn = (scenarios / "figure8_robot_lwr.yaml").string();
+  in.f_stiff = (scenarios / "figure8_robot.yaml").string();
+  in.f_lim = (scenarios / "figure8_limit.yaml").string();
+  for (const char* name : {"sweep_k", "solvers", "gamma_mu", "dt", "lag", "steps_dt", "posture", "robot_servo"})
+    in.sweep_files.emplace_back(name, (scenarios / "report" / (std::string(name) + ".yaml")).string());
+  in.kin = load_scenario(in.f_kin);
+  in.dyn = load_scenario(in.f_dyn);
+  in.lim = load_scenario(in.f_lim);
+  in.stiff = load_scenario(in.f_stiff);
   // the robot sections (report_robots.hpp): the robots of models/ with their scenario files
-  const std::vector<ReportRobot> robots = report_robots(source / "models", scenarios, kin.model);
-  const auto robot_sweeps = robot_sweep_files(robots, scenarios);
-  sweep_files.insert(sweep_files.end(), robot_sweeps.begin(), robot_sweeps.end());
-  const std::vector<SingularRun> singular = load_singular_scenarios(robots, scenarios);
-  std::vector<Sweep> sweeps;
-  for (const auto& [name, file] : sweep_files) sweeps.push_back(load_sweep(file));  // `solver: [all]`: plug-ins too
-  const RobotModel& model = *shared_model(kin.model);  // compiled once, by the loader
-  model.site_id(kin.site);
-  if (stiff.model != kin.model || lim.model != kin.model)
+  in.robots = report_robots(source / "models", scenarios, in.kin.model);
+  const auto robot_sweeps = robot_sweep_files(in.robots, scenarios);
+  in.sweep_files.insert(in.sweep_files.end(), robot_sweeps.begin(), robot_sweeps.end());
+  in.singular = load_singular_scenarios(in.robots, scenarios);
+  for (const auto& [name, file] : in.sweep_files) in.sweeps.push_back(load_sweep(file));  // `solver: [all]`: plug-ins too
+  in.model = shared_model(in.kin.model).get();  // compiled once, by the loader
+  in.model->site_id(in.kin.site);
+  if (in.stiff.model != in.kin.model || in.lim.model != in.kin.model)
     throw InputError("report: figure8_robot.yaml and figure8_limit.yaml must use figure8.yaml's model");
-  const RobotModel& dyn_model = *shared_model(dyn.model);  // the same arm, the published servos
-  dyn_model.site_id(dyn.site);
-  std::vector<std::pair<std::string, double>> timings;
-  timings.emplace_back("load", seconds_since(t_load));
+  in.dyn_model = shared_model(in.dyn.model).get();
+  in.dyn_model->site_id(in.dyn.site);
+  return in;
+}
 
-  // DIR's temporary folder.
-  const fs::path dir = o.out;
-  PublishedDir pub(dir, "report");
-  const fs::path tmp = pub.path();
-  const fs::path data = tmp / "data";
-  fs::create_directories(data);
-  // the singular paths from seeded start postures (after the output folder is checked: the IK
-  // search takes a while): sweep files kept in DATA/posture_sweeps/, loaded like the others
-  {
-    const fs::path folder = data / "posture_sweeps";
-    fs::create_directories(folder);
-    for (const auto& [name, file] : posture_sweep_files(singular, folder)) {
-      sweep_files.emplace_back(name, file);
-      sweeps.push_back(load_sweep(file));
-    }
+// The singular paths from seeded start postures (after the output folder is checked: the IK
+// search takes a while): sweep files kept in DATA/posture_sweeps/, loaded like the others.
+void add_posture_sweeps(ReportInputs& in, const fs::path& data) {
+  const fs::path folder = data / "posture_sweeps";
+  fs::create_directories(folder);
+  for (const auto& [name, file] : posture_sweep_files(in.singular, folder)) {
+    in.sweep_files.emplace_back(name, file);
+    in.sweeps.push_back(load_sweep(file));
   }
+}
+
+std::vector<RunTask> run_tasks_of(const ReportInputs& in, const fs::path& data) {
+  std::vector<RunTask> tasks;
+  for (const auto& s : paper_pair()) tasks.push_back({&in.dyn, in.dyn_model, s, data / "dynamic"});  // the longest first
+  tasks.push_back({&in.stiff, in.model, "qp-pdnn", data / "dynamic_stiff"});
+  for (const auto& s : paper_pair()) tasks.push_back({&in.kin, in.model, s, data / "kinematic"});
+  tasks.push_back({&in.kin, in.model, "qp-exact", data / "kinematic"});  // Fig. 5's exact QP
+  for (const auto& s : paper_pair()) tasks.push_back({&in.lim, in.model, s, data / "limit"});
+  for (const auto& sr : in.singular)
+    for (const auto& s : singular_trace_solvers())
+      tasks.push_back({&sr.scenario, shared_model(sr.scenario.model).get(), s, data / sr.path / sr.robot});
+  return tasks;
+}
+
+// One sweep with the engine of `ikbench sweep`: cases in worker processes, so a crashing or
+// hanging (plug-in) solver fails its cases (status failed, failed.csv), not the report.
+void run_report_sweep(const Sweep& sw, const std::string& name, const fs::path& data, unsigned jobs) {
+  SweepRunOptions ro;
+  ro.jobs = jobs;
+  ro.progress = isatty(STDERR_FILENO) != 0;
+  const SweepReport r = run_sweep_in(sw, data / name, ro);
+  if (r.failed_cases)
+    std::fprintf(stderr, "report: sweep %s: %zu of %zu cases failed (data/%s/failed.csv)\n", name.c_str(),
+                 r.failed_cases, sw.cases.size(), name.c_str());
+}
+
+// The stills (and with --video the videos) of the paper's pair over the first period.
+void render_stills(const ReportInputs& in, const fs::path& data, bool video) {
+  for (const auto& solver : paper_pair()) {
+    Scenario sc = in.kin;
+    sc.solvers = {solver};
+    sc.duration = std::min(sc.duration, sc.trajectory->period());  // the first period
+    sc.validate();
+    const RunResult r = run_kinematic(sc, *in.model, solver);
+    render::RenderOptions ro;
+    if (!video) {
+      ro.video = false;
+      ro.every_s = sc.duration;  // two frames: t = 0 and the end of the period
+    }
+    const fs::path d = data / "renders" / solver;
+    render::render_run(sc, *in.model, r, solver, d, ro);
+    fs::remove_all(d / "frames");  // the still (and the video) are what the report uses
+  }
+}
+
+// DATA/manifest.json, before the script (it reads it): a file of the source tree relative to it,
+// one the report generated (data/posture_sweeps/) relative to the report's folder.
+void write_manifest(const ReportInputs& in, const fs::path& report_dir, const Timings& timings, unsigned jobs,
+                    bool video) {
+  auto rel = [&](const std::string& f) {
+    const fs::path in_report = fs::relative(f, report_dir);
+    const bool ours = !in_report.empty() && *in_report.begin() != "..";
+    return (ours ? in_report : fs::relative(f, in.source)).generic_string();
+  };
+  using nlohmann::ordered_json;
+  ordered_json m;
+  m["scenarios"] = {{"kinematic", rel(in.f_kin)}, {"dynamic", rel(in.f_dyn)}, {"dynamic_stiff", rel(in.f_stiff)},
+                    {"limit", rel(in.f_lim)}};
+  ordered_json& sweep_list = m["sweeps"] = ordered_json::object();
+  for (const auto& [name, file] : in.sweep_files) sweep_list[name] = rel(file);
+  ordered_json& times = m["timings_s"] = ordered_json::object();
+  for (const auto& [name, s] : timings) times[name] = std::round(s * 1000) / 1000;  // ms
+  m["jobs"] = jobs;
+  m["video"] = video;
+  ordered_json& plugin_list = m["plugin_solvers"] = ordered_json::object();  // name -> "<.so> <hash>"
+  for (const std::string& name : plugin_solver_names()) plugin_list[name] = plugin_origin(name);
+  m["ikbench_version"] = ikb::kVersion;
+  write_file_atomic(report_dir / "data" / "manifest.json", m.dump(2) + "\n");
+  write_file_atomic(report_dir / "data" / "robots.json", robots_json(in.robots, in.singular));
+}
+
+}  // namespace
+
+int report_command(const ReportOptions& o) {
+  const auto t_start = Clock::now();
+  const fs::path source = data_dir();
+  const char* env_script = std::getenv("IKB_REPORT_SCRIPT");
+  const std::string script =
+      env_script && *env_script ? std::string(env_script) : (source / "scripts" / "report.py").string();
+  const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  check_tools(o, script);
+  const auto t_load = Clock::now();
+  ReportInputs in = load_inputs(source);
+  Timings timings{{"load", seconds_since(t_load)}};
+
+  PublishedDir pub(o.out, "report");  // DIR's temporary folder
+  const fs::path tmp = pub.path(), data = tmp / "data";
+  fs::create_directories(data);
+  add_posture_sweeps(in, data);
 
   auto step = [&](const std::string& name, const std::string& what, auto&& fn) {
     std::fprintf(stderr, "report: %s ...\n", what.c_str());
@@ -207,97 +296,29 @@ int report_command(const ReportOptions& o) {
     timings.emplace_back(name, s);
     std::fprintf(stderr, "report: %s ... %.1f s\n", what.c_str(), s);
   };
-
-  const std::size_t n_runs = 8 + singular.size() * singular_trace_solvers().size();
-  step("runs", "kinematic, dynamic, limit, reach and wrist runs (" + std::to_string(n_runs) + " runs, " +
-                   std::to_string(jobs) + " jobs)", [&] {
-    std::vector<RunTask> tasks;
-    for (const auto& s : pair) tasks.push_back({&dyn, &dyn_model, s, data / "dynamic"});  // the longest first
-    tasks.push_back({&stiff, &model, "qp-pdnn", data / "dynamic_stiff"});
-    for (const auto& s : pair) tasks.push_back({&kin, &model, s, data / "kinematic"});
-    tasks.push_back({&kin, &model, "qp-exact", data / "kinematic"});  // Fig. 5's exact QP
-    for (const auto& s : pair) tasks.push_back({&lim, &model, s, data / "limit"});
-    for (const auto& sr : singular)
-      for (const auto& s : singular_trace_solvers())
-        tasks.push_back({&sr.scenario, shared_model(sr.scenario.model).get(), s, data / sr.path / sr.robot});
-    run_tasks(tasks, jobs);
-  });
-
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  for (std::size_t i = 0; i < sweeps.size(); ++i) {
-    const Sweep& sw = sweeps[i];
-    const std::string& name = sweep_files[i].first;
-    step("sweep_" + name,
-         "sweep " + name + " (" + std::to_string(sw.cases.size()) + " cases, " + std::to_string(jobs) + " jobs)",
-         [&] {
-           // the engine of `ikbench sweep`: cases in worker processes, a crashing or hanging
-           // (plug-in) solver fails its cases (status failed, failed.csv), not the report
-           SweepRunOptions ro;
-           ro.jobs = jobs;
-           ro.progress = tty;
-           const SweepReport r = run_sweep_in(sw, data / name, ro);
-           if (r.failed_cases)
-             std::fprintf(stderr, "report: sweep %s: %zu of %zu cases failed (data/%s/failed.csv)\n", name.c_str(),
-                          r.failed_cases, sw.cases.size(), name.c_str());
-         });
+  const std::vector<RunTask> tasks = run_tasks_of(in, data);
+  step("runs", "kinematic, dynamic, limit, reach and wrist runs (" + std::to_string(tasks.size()) + " runs, " +
+                   std::to_string(jobs) + " jobs)", [&] { run_tasks(tasks, jobs); });
+  for (std::size_t i = 0; i < in.sweeps.size(); ++i) {
+    const std::string& name = in.sweep_files[i].first;
+    step("sweep_" + name, "sweep " + name + " (" + std::to_string(in.sweeps[i].cases.size()) + " cases, " +
+                              std::to_string(jobs) + " jobs)",
+         [&] { run_report_sweep(in.sweeps[i], name, data, jobs); });
   }
-
-  step("renders", std::string("renders (stills") + (o.video ? " and videos)" : ")"), [&] {
-    for (const auto& solver : pair) {
-      Scenario sc = kin;
-      sc.solvers = {solver};
-      sc.duration = std::min(sc.duration, sc.trajectory->period());  // the first period
-      sc.validate();
-      const RunResult r = run_kinematic(sc, model, solver);
-      render::RenderOptions ro;
-      if (!o.video) {
-        ro.video = false;
-        ro.every_s = sc.duration;  // two frames: t = 0 and the end of the period
-      }
-      const fs::path d = data / "renders" / solver;
-      render::render_run(sc, model, r, solver, d, ro);
-      fs::remove_all(d / "frames");  // the still (and the video) are what the report uses
-    }
-  });
-
-  // The manifest, before the script (it reads it); paths relative to the source tree.
-  // a file of the source tree relative to it; one the report generated (data/posture_sweeps/)
-  // relative to the report's folder
-  auto rel = [&](const std::string& f) {
-    const fs::path in_report = fs::relative(f, tmp);
-    const bool ours = !in_report.empty() && *in_report.begin() != "..";
-    return (ours ? in_report : fs::relative(f, source)).generic_string();
-  };
-  {
-    using nlohmann::ordered_json;
-    ordered_json m;
-    m["scenarios"] = {{"kinematic", rel(f_kin)}, {"dynamic", rel(f_dyn)}, {"dynamic_stiff", rel(f_stiff)},
-                      {"limit", rel(f_lim)}};
-    ordered_json& sweep_list = m["sweeps"] = ordered_json::object();
-    for (const auto& [name, file] : sweep_files) sweep_list[name] = rel(file);
-    ordered_json& times = m["timings_s"] = ordered_json::object();
-    for (const auto& [name, s] : timings) times[name] = std::round(s * 1000) / 1000;  // ms
-    m["jobs"] = jobs;
-    m["video"] = o.video;
-    ordered_json& plugin_list = m["plugin_solvers"] = ordered_json::object();  // name -> "<.so> <hash>"
-    for (const std::string& name : plugin_solver_names()) plugin_list[name] = plugin_origin(name);
-    m["ikbench_version"] = ikb::kVersion;
-    write_file_atomic(data / "manifest.json", m.dump(2) + "\n");
-    write_file_atomic(data / "robots.json", robots_json(robots, singular));
-  }
-
+  step("renders", std::string("renders (stills") + (o.video ? " and videos)" : ")"),
+       [&] { render_stills(in, data, o.video); });
+  write_manifest(in, tmp, timings, jobs, o.video);
   step("script", "report.py", [&] {
     std::string why;
     if (run_script(script, data, tmp, why) != 0)
-      throw InputError("report: " + script + " " + why + " (nothing written to " + dir.string() + ")");
+      throw InputError("report: " + script + " " + why + " (nothing written to " + o.out + ")");
   });
-
   pub.commit();
 
   std::fprintf(stderr, "report: total %.1f s ->", seconds_since(t_start));
   for (const auto& [name, s] : timings) std::fprintf(stderr, " %s %.1f s", name.c_str(), s);
   std::fprintf(stderr, "\n");
-  std::printf("report -> %s/ (report.md, data/) in %.1f s\n", dir.string().c_str(), seconds_since(t_start));
+  std::printf("report -> %s/ (report.md, data/) in %.1f s\n", o.out.c_str(), seconds_since(t_start));
   return 0;
 }
 
