@@ -88,6 +88,115 @@ class Progress {
 
 }  // namespace
 
+namespace {
+
+// The grid's dimensions: per swept key its values (as YAML text) and the node that named it (for
+// messages; null for the dimension the sweep adds itself).
+struct GridDims {
+  std::vector<std::vector<std::string>> values;
+  std::vector<YAML::Node> key_nodes;
+};
+
+GridDims read_grid(const YAML::Node& grid, const std::string& path, Sweep& sw) {
+  GridDims g;
+  for (const auto& kv : grid) {
+    const std::string key = kv.first.Scalar();
+    const std::string at = where(path, kv.first) + ": grid: " + key;
+    if (key == "solvers") throw InputError(at + ": sweep `solver` (one solver per case), not `solvers`");
+    if (std::find(sw.keys.begin(), sw.keys.end(), key) != sw.keys.end())
+      throw InputError(at + ": given twice");
+    if (!kv.second.IsSequence()) throw InputError(at + ": must be a list of values, e.g. [0.1, 0.2]");
+    if (kv.second.size() == 0) throw InputError(at + ": empty list: give at least one value");
+    std::vector<std::string> vs;
+    for (const auto& item : kv.second) {
+      if (!item.IsDefined() || item.IsNull()) throw InputError(where(path, item) + ": grid: " + key + ": empty value");
+      vs.push_back(yaml_text(item));
+    }
+    sw.keys.push_back(key);
+    g.values.push_back(std::move(vs));
+    g.key_nodes.push_back(kv.first);
+  }
+  return g;
+}
+
+Scenario base_scenario(const std::string& path, const Sweep& sw, const YAML::Node& scenario_root,
+                       const ScenarioOverrides& base) {
+  try {
+    return load_scenario_over(sw.scenario_file, scenario_root, base);
+  } catch (const InputError& e) {
+    throw InputError(path + ": scenario: " + e.what());
+  }
+}
+
+// `solver: [all]` becomes every solver of the catalog (plug-ins included; for pose reaching the
+// position solvers first; other names beside it stay, once each); without a `solver` key, the
+// scenario's own solvers are the last dimension.
+void solver_dimension(const std::string& path, Sweep& sw, GridDims& g, const YAML::Node& scenario_root,
+                      const ScenarioOverrides& base) {
+  const auto solver_key = std::find(sw.keys.begin(), sw.keys.end(), "solver");
+  if (solver_key == sw.keys.end()) {
+    sw.keys.push_back("solver");
+    g.values.push_back(base_scenario(path, sw, scenario_root, base).solvers);
+    g.key_nodes.push_back(YAML::Node());
+    return;
+  }
+  auto& names = g.values[static_cast<std::size_t>(solver_key - sw.keys.begin())];
+  if (std::find(names.begin(), names.end(), "all") != names.end())
+    names = expand_all_solvers(names, base_scenario(path, sw, scenario_root, base).task == Task::pose_reaching);
+}
+
+// A bad case named by the grid key its message is about (the first one it mentions), else by all
+// of its values.
+std::string grid_culprit(const std::string& path, const Sweep& sw, const GridDims& g, std::size_t c,
+                         const SweepCase& sc, const std::string& what) {
+  for (std::size_t d = 0; d < g.values.size(); ++d) {
+    const std::string& k = sw.keys[d];
+    const std::string field = k == "solver" ? "solvers" : k;
+    if (what.find(": " + field + ":") != std::string::npos || what.find(": " + field + "[") != std::string::npos)
+      return where(path, g.key_nodes[d]) + ": grid: " + k + " = " + sc.values[d];
+  }
+  std::string culprit = path + ": case " + std::to_string(c) + " (";
+  for (std::size_t d = 0; d < g.values.size(); ++d) culprit += (d ? ", " : "") + sw.keys[d] + " = " + sc.values[d];
+  return culprit + ")";
+}
+
+// Every grid point in grid order (the last key varies fastest), each loaded and checked.
+void build_cases(const std::string& path, Sweep& sw, const GridDims& g, const YAML::Node& scenario_root,
+                 const ScenarioOverrides& base) {
+  std::size_t total = 1;
+  for (const auto& v : g.values) {
+    if (total > kMaxCases / v.size())
+      throw InputError(path + ": grid: more than " + std::to_string(kMaxCases) + " cases");
+    total *= v.size();
+  }
+  const std::size_t solver_dim =
+      static_cast<std::size_t>(std::find(sw.keys.begin(), sw.keys.end(), "solver") - sw.keys.begin());
+  sw.cases.reserve(total);
+  std::vector<std::size_t> idx(g.values.size(), 0);
+  for (std::size_t c = 0; c < total; ++c) {
+    SweepCase sc;
+    ScenarioOverrides ov = base;
+    for (std::size_t d = 0; d < g.values.size(); ++d) {
+      sc.values.push_back(g.values[d][idx[d]]);
+      ov.emplace_back(sw.keys[d], g.values[d][idx[d]]);
+    }
+    try {
+      sc.scenario = load_scenario_over(sw.scenario_file, scenario_root, ov);
+    } catch (const InputError& e) {
+      throw InputError(grid_culprit(path, sw, g, c, sc, e.what()) + ": " + e.what());
+    }
+    sc.solver = sc.values[solver_dim];
+    sc.id = case_id(sc.scenario, sc.solver);
+    sw.cases.push_back(std::move(sc));
+    for (std::size_t d = g.values.size(); d-- > 0;) {
+      if (++idx[d] < g.values[d].size()) break;
+      idx[d] = 0;
+    }
+  }
+}
+
+}  // namespace
+
 Sweep load_sweep(const std::string& path) {
   const YAML::Node root = load_yaml_file(path, "sweep");
   Sweep sw;
@@ -114,104 +223,15 @@ Sweep load_sweep(const std::string& path) {
   if (!grid.IsMap() || grid.size() == 0)
     f.fail(grid, "grid", "must be a non-empty mapping of dotted scenario keys (trajectory.k, solver, "
                          "solver_params.qp-pdnn.gamma, ...) to lists of values");
-
-  std::vector<std::vector<std::string>> values;
-  std::vector<YAML::Node> key_nodes;
-  for (const auto& kv : grid) {
-    const std::string key = kv.first.Scalar();
-    const std::string at = where(path, kv.first) + ": grid: " + key;
-    if (key == "solvers") throw InputError(at + ": sweep `solver` (one solver per case), not `solvers`");
-    if (std::find(sw.keys.begin(), sw.keys.end(), key) != sw.keys.end())
-      throw InputError(at + ": given twice");
-    if (!kv.second.IsSequence()) throw InputError(at + ": must be a list of values, e.g. [0.1, 0.2]");
-    if (kv.second.size() == 0) throw InputError(at + ": empty list: give at least one value");
-    std::vector<std::string> vs;
-    for (const auto& item : kv.second) {
-      if (!item.IsDefined() || item.IsNull()) throw InputError(where(path, item) + ": grid: " + key + ": empty value");
-      vs.push_back(yaml_text(item));
-    }
-    sw.keys.push_back(key);
-    values.push_back(std::move(vs));
-    key_nodes.push_back(kv.first);
-  }
+  GridDims g = read_grid(grid, path, sw);
   YAML::Node scenario_root;  // the scenario file, read once; each case overlays a clone of it
   try {
     scenario_root = load_scenario_yaml(sw.scenario_file);
   } catch (const InputError& e) {
     throw InputError(path + ": scenario: " + e.what());
   }
-  const auto solver_key = std::find(sw.keys.begin(), sw.keys.end(), "solver");
-  if (solver_key != sw.keys.end()) {
-    // `solver: [all]`: every solver of the catalog (plug-ins included); for pose reaching the
-    // position solvers first. Other names beside it stay, once each.
-    auto& names = values[static_cast<std::size_t>(solver_key - sw.keys.begin())];
-    if (std::find(names.begin(), names.end(), "all") != names.end()) {
-      bool pose = false;
-      try {
-        pose = load_scenario_over(sw.scenario_file, scenario_root, base).task == Task::pose_reaching;
-      } catch (const InputError& e) {
-        throw InputError(path + ": scenario: " + e.what());
-      }
-      names = expand_all_solvers(names, pose);
-    }
-  } else {
-    // the scenario's own solvers, as the last dimension
-    Scenario s;
-    try {
-      s = load_scenario_over(sw.scenario_file, scenario_root, base);
-    } catch (const InputError& e) {
-      throw InputError(path + ": scenario: " + e.what());
-    }
-    sw.keys.push_back("solver");
-    values.push_back(s.solvers);
-    key_nodes.push_back(YAML::Node());
-  }
-
-  std::size_t total = 1;
-  for (const auto& v : values) {
-    if (total > kMaxCases / v.size())
-      throw InputError(path + ": grid: more than " + std::to_string(kMaxCases) + " cases");
-    total *= v.size();
-  }
-  const std::size_t solver_dim =
-      static_cast<std::size_t>(std::find(sw.keys.begin(), sw.keys.end(), "solver") - sw.keys.begin());
-  sw.cases.reserve(total);
-  std::vector<std::size_t> idx(values.size(), 0);
-  for (std::size_t c = 0; c < total; ++c) {
-    SweepCase sc;
-    ScenarioOverrides ov = base;
-    for (std::size_t d = 0; d < values.size(); ++d) {
-      sc.values.push_back(values[d][idx[d]]);
-      ov.emplace_back(sw.keys[d], values[d][idx[d]]);
-    }
-    try {
-      sc.scenario = load_scenario_over(sw.scenario_file, scenario_root, ov);
-    } catch (const InputError& e) {
-      // name the grid key the message is about (the first one it mentions), else the case
-      std::string culprit;
-      for (std::size_t d = 0; d < values.size() && culprit.empty(); ++d) {
-        const std::string& k = sw.keys[d];
-        const std::string what = e.what();
-        const std::string field = k == "solver" ? "solvers" : k;
-        if (what.find(": " + field + ":") != std::string::npos || what.find(": " + field + "[") != std::string::npos)
-          culprit = where(path, key_nodes[d]) + ": grid: " + k + " = " + sc.values[d];
-      }
-      if (culprit.empty()) {
-        culprit = path + ": case " + std::to_string(c) + " (";
-        for (std::size_t d = 0; d < values.size(); ++d)
-          culprit += (d ? ", " : "") + sw.keys[d] + " = " + sc.values[d];
-        culprit += ")";
-      }
-      throw InputError(culprit + ": " + e.what());
-    }
-    sc.solver = sc.values[solver_dim];
-    sc.id = case_id(sc.scenario, sc.solver);
-    sw.cases.push_back(std::move(sc));
-    for (std::size_t d = values.size(); d-- > 0;) {  // the last key varies fastest
-      if (++idx[d] < values[d].size()) break;
-      idx[d] = 0;
-    }
-  }
+  solver_dimension(path, sw, g, scenario_root, base);
+  build_cases(path, sw, g, scenario_root, base);
   return sw;
 }
 
