@@ -147,45 +147,30 @@ std::string link_list(const urdf::ModelInterface& model) {
   return out;
 }
 
-}  // namespace
-
-UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
-  const std::string& file = spec.urdf;
+// The URDF parsed; InputError naming the file when it cannot be read or is not valid.
+urdf::ModelInterfaceSharedPtr read_model(const std::string& file) {
   std::ifstream in(file);
   std::stringstream text;
   if (!in || !(text << in.rdbuf())) throw InputError(file + ": cannot read the URDF file");
   std::string why;
-  const urdf::ModelInterfaceSharedPtr model = parse(text.str(), why);
+  urdf::ModelInterfaceSharedPtr model = parse(text.str(), why);
   if (!model || !model->getRoot())
     throw InputError(file + ": not a valid URDF: urdfdom says '" + (why.empty() ? "no root link" : why) +
                      "' (every revolute joint needs <limit lower= upper= effort= velocity=>)");
-  // urdfdom links hold their children by shared_ptr: links that form a cycle would keep each
-  // other alive. Cut every parent-to-child edge when this function leaves, however it leaves.
-  struct CutChildren {
-    urdf::ModelInterface& m;
-    ~CutChildren() {
-      for (auto& [name, link] : m.links_) link->child_links.clear();
-    }
-  } cut{*model};
-  const urdf::LinkConstSharedPtr ee = model->getLink(spec.ee_link);
-  if (!ee) throw InputError(file + ": ee_link: link '" + spec.ee_link + "' not in the URDF; links: " + link_list(*model));
-  const std::string base = spec.base_link.empty() ? model->getRoot()->name : spec.base_link;
-  if (!model->getLink(base))
-    throw InputError(file + ": base_link: link '" + base + "' not in the URDF; links: " + link_list(*model));
-  for (int k = 0; k < 3; ++k)
-    if (!std::isfinite(spec.ee_offset(k)) || std::abs(spec.ee_offset(k)) > 100)
-      throw InputError(file + ": ee_offset[" + std::to_string(k) + "]: must be finite and within 100 m, got " +
-                       num(spec.ee_offset(k)));
+  return model;
+}
 
-  UrdfArm arm;
-  arm.root_link = base;
-  // The chain base -> ee_link, walked up from ee_link; a link met twice closes a cycle.
+// The joints from `base` down to ee_link (base first), walked up from ee_link; a link met twice
+// closes a cycle.
+std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr& ee,
+                                                    const std::string& base, const UrdfRobotSpec& spec) {
+  const std::string& file = spec.urdf;
   std::vector<urdf::JointConstSharedPtr> chain;
   std::vector<std::string> visited;
-  for (urdf::LinkConstSharedPtr l = ee; l->name != base; l = model->getLink(l->parent_joint->parent_link_name)) {
+  for (urdf::LinkConstSharedPtr l = ee; l->name != base; l = model.getLink(l->parent_joint->parent_link_name)) {
     if (!l->parent_joint)
       throw InputError(file + ": base_link: '" + base + "' is not above ee_link '" + spec.ee_link +
-                       "' (the path from ee_link up to the root '" + model->getRoot()->name + "' does not pass it)");
+                       "' (the path from ee_link up to the root '" + model.getRoot()->name + "' does not pass it)");
     if (const auto again = std::find(visited.begin(), visited.end(), l->name); again != visited.end()) {
       const auto first = chain.begin() + (again - visited.begin());  // the joints from the link met twice round to it
       std::string cycle;
@@ -196,9 +181,14 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
     visited.push_back(l->name);
     chain.push_back(l->parent_joint);
   }
-  std::reverse(chain.begin(), chain.end());  // base first
-  std::map<std::string, bool> on_chain;
-  for (const auto& j : chain) on_chain[j->name] = true;
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+// What the chain may hold: revolute, continuous and fixed joints, none mimicking another, origins
+// within 1000 m.
+void check_chain(const std::vector<urdf::JointConstSharedPtr>& chain, const std::string& base, const UrdfRobotSpec& spec) {
+  const std::string& file = spec.urdf;
   for (const auto& j : chain) {
     if (j->mimic)
       throw InputError(file + ": joint '" + j->name + "' mimics '" + j->mimic->joint_name +
@@ -213,12 +203,16 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
         throw InputError(file + ": joint '" + j->name + "': origin xyz must be finite and within 1000 m, got " +
                          num(v));
   }
-  // Joints off the chain are held: at 0, or at their fixed_joints value (checked here).
-  for (const auto& [name, j] : model->joints_)
+}
+
+// Joints off the chain are held: at 0, or at their fixed_joints value (checked here).
+void held_joints(const urdf::ModelInterface& model, const std::map<std::string, bool>& on_chain,
+                 const std::string& base, const UrdfRobotSpec& spec, UrdfArm& arm) {
+  for (const auto& [name, j] : model.joints_)
     if (j->type != urdf::Joint::FIXED && !on_chain.count(name)) arm.held.push_back(name);
   for (const auto& [name, value] : spec.fixed_joints) {
-    const urdf::JointConstSharedPtr j = model->getJoint(name);
-    const std::string at = file + ": fixed_joints." + name + ": ";
+    const urdf::JointConstSharedPtr j = model.getJoint(name);
+    const std::string at = spec.urdf + ": fixed_joints." + name + ": ";
     if (!j) throw InputError(at + "no such joint in the URDF");
     if (on_chain.count(name))
       throw InputError(at + "the joint lies on the chain '" + base + "' -> '" + spec.ee_link + "' (it moves; only joints off it are held)");
@@ -229,58 +223,46 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
       throw InputError(at + num(value) + " is outside the joint's limits [" +
                        (j->limits ? num(j->limits->lower) + ", " + num(j->limits->upper) : std::string("?")) + "]");
   }
+}
 
-  std::vector<Body> bodies;
-  Isometry3d since_body = Isometry3d::Identity();  // fixed joints since the last moving body
-  for (const auto& j : chain) {
-    const Isometry3d origin = since_body * pose(j->parent_to_joint_origin_transform);
-    if (j->type == urdf::Joint::FIXED) {
-      since_body = origin;
-      continue;
-    }
-    Body b;
-    b.link = j->child_link_name;
-    b.joint = j->name;
-    b.in_parent = origin;
-    b.axis = Vector3d(j->axis.x, j->axis.y, j->axis.z);
-    if (!(b.axis.norm() > 1e-12)) throw InputError(file + ": joint '" + j->name + "': axis must be a non-zero vector");
-    b.axis.normalize();
-    b.limited = j->type == urdf::Joint::REVOLUTE;
-    if (b.limited && (!j->limits || !(j->limits->lower < j->limits->upper)))
-      throw InputError(file + ": joint '" + j->name + "': limit: lower must be < upper (rad)");
-    if (!j->limits)
-      throw InputError(file + ": joint '" + j->name + "': continuous joint needs <limit velocity=> (rad/s): the "
-                       "velocity bounds of eq. 10 use it");
-    if (!(j->limits->velocity > 0))
-      throw InputError(file + ": joint '" + j->name + "': limit: velocity must be > 0 (rad/s), got " +
-                       num(j->limits->velocity));
-    b.lower = b.limited ? j->limits->lower : -INFINITY;
-    b.upper = b.limited ? j->limits->upper : INFINITY;
-    b.velocity = j->limits->velocity;
-    add_held_subtree(*model->getLink(b.link), Isometry3d::Identity(), on_chain, spec.fixed_joints, b.inertia);
-    if (!(b.inertia.mass > 0)) {  // a placeholder, so that MuJoCo compiles; no run uses it
-      arm.massless.push_back(b.link);
-      b.inertia = Inertia{};
-      b.inertia.mass = 1e-3;
-      b.inertia.inertia = 1e-6 * Matrix3d::Identity();
-    }
-    bodies.push_back(b);
-    arm.joints.push_back(j->name);
-    since_body = Isometry3d::Identity();
+// A moving chain joint's body: its frame in the last moving body's, axis, limits, and the inertia of
+// every link hanging from it down to the next moving chain joint.
+Body moving_body(const urdf::ModelInterface& model, const urdf::JointConstSharedPtr& j, const Isometry3d& origin,
+                 const std::map<std::string, bool>& on_chain, const UrdfRobotSpec& spec, UrdfArm& arm) {
+  const std::string& file = spec.urdf;
+  Body b;
+  b.link = j->child_link_name;
+  b.joint = j->name;
+  b.in_parent = origin;
+  b.axis = Vector3d(j->axis.x, j->axis.y, j->axis.z);
+  if (!(b.axis.norm() > 1e-12)) throw InputError(file + ": joint '" + j->name + "': axis must be a non-zero vector");
+  b.axis.normalize();
+  b.limited = j->type == urdf::Joint::REVOLUTE;
+  if (b.limited && (!j->limits || !(j->limits->lower < j->limits->upper)))
+    throw InputError(file + ": joint '" + j->name + "': limit: lower must be < upper (rad)");
+  if (!j->limits)
+    throw InputError(file + ": joint '" + j->name + "': continuous joint needs <limit velocity=> (rad/s): the "
+                     "velocity bounds of eq. 10 use it");
+  if (!(j->limits->velocity > 0))
+    throw InputError(file + ": joint '" + j->name + "': limit: velocity must be > 0 (rad/s), got " +
+                     num(j->limits->velocity));
+  b.lower = b.limited ? j->limits->lower : -INFINITY;
+  b.upper = b.limited ? j->limits->upper : INFINITY;
+  b.velocity = j->limits->velocity;
+  add_held_subtree(*model.getLink(b.link), Isometry3d::Identity(), on_chain, spec.fixed_joints, b.inertia);
+  if (!(b.inertia.mass > 0)) {  // a placeholder, so that MuJoCo compiles; no run uses it
+    arm.massless.push_back(b.link);
+    b.inertia = Inertia{};
+    b.inertia.mass = 1e-3;
+    b.inertia.inertia = 1e-6 * Matrix3d::Identity();
   }
-  const int n = static_cast<int>(bodies.size());
-  if (n < kMinDof || n > kMaxDof)
-    throw InputError(file + ": the chain '" + arm.root_link + "' -> '" + spec.ee_link + "' has " + std::to_string(n) +
-                     " revolute joints; ikbench needs " + std::to_string(kMinDof) + " to " + std::to_string(kMaxDof));
-  const Isometry3d site = since_body * Isometry3d(Eigen::Translation3d(spec.ee_offset));
+  return b;
+}
 
-  // Scale of the arm, for the display geometry and the camera.
-  double length = site.translation().norm();
-  for (const auto& b : bodies) length += b.in_parent.translation().norm();
-  const double radius = std::max(0.005, 0.03 * length);
-
+// The scene's opening: compiler, options, floor, light and a camera scaled to the arm.
+std::string scene_head(const std::string& name, double length) {
   std::string out;
-  out += "<mujoco model=\"" + model->getName() + "\">\n";
+  out += "<mujoco model=\"" + name + "\">\n";
   out += "  <!-- generated by ikbench from the URDF (see docs/design.md, 'A robot from a URDF') -->\n";
   out += "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   out += "  <option timestep=\"0.001\" integrator=\"implicit\"/>\n";
@@ -290,16 +272,25 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
   out += "    <light name=\"top\" pos=\"0 0 " + num(3 * length) + "\" dir=\"0 0 -1\" directional=\"true\"/>\n";
   out += "    <geom name=\"floor\" type=\"plane\" size=\"" + num(3 * length) + " " + num(3 * length) +
          " 0.05\" rgba=\"0.3 0.35 0.4 1\"/>\n";
-  {  // looks from (1.6, -1.4, 1.2) L at (0, 0, L/3)
-    const Vector3d eye = Vector3d(1.6, -1.4, 1.2) * length, target(0, 0, length / 3);
-    const Vector3d f = (target - eye).normalized(), right = f.cross(Vector3d::UnitZ()).normalized();
-    const Vector3d up = right.cross(f);
-    out += "    <camera name=\"overview\" mode=\"fixed\" pos=\"" + vec(eye) + "\" fovy=\"45\" xyaxes=\"" + vec(right) +
-           " " + vec(up) + "\"/>\n";
-  }
+  // looks from (1.6, -1.4, 1.2) L at (0, 0, L/3)
+  const Vector3d eye = Vector3d(1.6, -1.4, 1.2) * length, target(0, 0, length / 3);
+  const Vector3d f = (target - eye).normalized(), right = f.cross(Vector3d::UnitZ()).normalized();
+  const Vector3d up = right.cross(f);
+  out += "    <camera name=\"overview\" mode=\"fixed\" pos=\"" + vec(eye) + "\" fovy=\"45\" xyaxes=\"" + vec(right) +
+         " " + vec(up) + "\"/>\n";
+  return out;
+}
+
+// The MJCF text: one body per moving joint, the `ee` site, the velocity limits, the massless links.
+std::string scene_text(const std::string& name, const std::vector<Body>& bodies, const Isometry3d& site,
+                       const std::vector<std::string>& massless) {
+  const int n = static_cast<int>(bodies.size());
+  double length = site.translation().norm();  // scale of the arm, for the display geometry and the camera
+  for (const auto& b : bodies) length += b.in_parent.translation().norm();
+  const double radius = std::max(0.005, 0.03 * length);
+  std::string out = scene_head(name, length);
   std::string indent = "    ";
-  for (int k = 0; k < n; ++k) {
-    const Body& b = bodies[static_cast<std::size_t>(k)];
+  for (const Body& b : bodies) {
     const Vector3d p = b.in_parent.translation();
     if (p.norm() > 1e-9) out += indent + "<geom type=\"capsule\" size=\"" + num(radius) + "\" fromto=\"0 0 0 " + vec(p) + "\"/>\n";
     const Quaterniond q(b.in_parent.linear());
@@ -329,13 +320,63 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
     out += num(bodies[static_cast<std::size_t>(k)].velocity);
   }
   out += "\"/>\n";
-  if (!arm.massless.empty()) {  // RobotModel::massless_links(): kinematic runs only
+  if (!massless.empty()) {  // RobotModel::massless_links(): kinematic runs only
     std::string names;
-    for (const auto& l : arm.massless) names += (names.empty() ? "" : " ") + l;
+    for (const auto& l : massless) names += (names.empty() ? "" : " ") + l;
     out += "    <text name=\"ikb_massless_links\" data=\"" + names + "\"/>\n";
   }
-  out += "  </custom>\n</mujoco>\n";
-  arm.mjcf = out;
+  return out + "  </custom>\n</mujoco>\n";
+}
+
+}  // namespace
+
+UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
+  const std::string& file = spec.urdf;
+  const urdf::ModelInterfaceSharedPtr model = read_model(file);
+  // urdfdom links hold their children by shared_ptr: links that form a cycle would keep each
+  // other alive. Cut every parent-to-child edge when this function leaves, however it leaves.
+  struct CutChildren {
+    urdf::ModelInterface& m;
+    ~CutChildren() {
+      for (auto& [name, link] : m.links_) link->child_links.clear();
+    }
+  } cut{*model};
+  const urdf::LinkConstSharedPtr ee = model->getLink(spec.ee_link);
+  if (!ee) throw InputError(file + ": ee_link: link '" + spec.ee_link + "' not in the URDF; links: " + link_list(*model));
+  const std::string base = spec.base_link.empty() ? model->getRoot()->name : spec.base_link;
+  if (!model->getLink(base))
+    throw InputError(file + ": base_link: link '" + base + "' not in the URDF; links: " + link_list(*model));
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(spec.ee_offset(k)) || std::abs(spec.ee_offset(k)) > 100)
+      throw InputError(file + ": ee_offset[" + std::to_string(k) + "]: must be finite and within 100 m, got " +
+                       num(spec.ee_offset(k)));
+
+  UrdfArm arm;
+  arm.root_link = base;
+  const std::vector<urdf::JointConstSharedPtr> chain = chain_joints(*model, ee, base, spec);
+  std::map<std::string, bool> on_chain;
+  for (const auto& j : chain) on_chain[j->name] = true;
+  check_chain(chain, base, spec);
+  held_joints(*model, on_chain, base, spec, arm);
+
+  std::vector<Body> bodies;
+  Isometry3d since_body = Isometry3d::Identity();  // fixed joints since the last moving body
+  for (const auto& j : chain) {
+    const Isometry3d origin = since_body * pose(j->parent_to_joint_origin_transform);
+    if (j->type == urdf::Joint::FIXED) {
+      since_body = origin;
+      continue;
+    }
+    bodies.push_back(moving_body(*model, j, origin, on_chain, spec, arm));
+    arm.joints.push_back(j->name);
+    since_body = Isometry3d::Identity();
+  }
+  const int n = static_cast<int>(bodies.size());
+  if (n < kMinDof || n > kMaxDof)
+    throw InputError(file + ": the chain '" + arm.root_link + "' -> '" + spec.ee_link + "' has " + std::to_string(n) +
+                     " revolute joints; ikbench needs " + std::to_string(kMinDof) + " to " + std::to_string(kMaxDof));
+  const Isometry3d site = since_body * Isometry3d(Eigen::Translation3d(spec.ee_offset));
+  arm.mjcf = scene_text(model->getName(), bodies, site, arm.massless);
   return arm;
 }
 
