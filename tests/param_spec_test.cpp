@@ -18,7 +18,7 @@ std::string param_error(const std::vector<ParamSpec>& specs, const ParamSet& set
 }
 
 TEST(ParamSpec, ValueOfTheWrongShapeIsTheKeysError) {
-  const std::vector<ParamSpec> specs = {number_param("gamma", 50, "1/s", "gain", 0, true),
+  const std::vector<ParamSpec> specs = {number_param("gamma", 50, "1/s", "gain", above(0)),
                                         choice_param("integrator", "euler", {"euler", "rk4"}, "integrator")};
   std::string key;
   ParamSet set(specs);
@@ -52,7 +52,7 @@ TEST(ParamSpec, EmptyTextDefaultIsNoDefault) {
 
 TEST(ParamSpec, DefaultTextAsAScenarioSpellsIt) {
   EXPECT_EQ(number_param("k", 0.4, "1/s", "rate").default_text(), "0.4");
-  EXPECT_EQ(integer_param("n", 10, 1, 100, "", "count").default_text(), "10");
+  EXPECT_EQ(integer_param("n", 10, "", "count", at_least(1).at_most(100)).default_text(), "10");
   EXPECT_EQ(boolean_param("clamp", true, "clamp").default_text(), "true");
   EXPECT_EQ(choice_param("integrator", "rk4", {"euler", "rk4"}, "i").default_text(), "rk4");
   EXPECT_EQ(vector_param("centre", {0, 0.5, 1e-7}, 3, "m", "c").default_text(), "[0, 0.5, 1e-07]");

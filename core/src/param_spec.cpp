@@ -74,25 +74,24 @@ std::string ParamSpec::default_text() const {
   return "";
 }
 
-ParamSpec number_param(std::string key, double def, std::string unit, std::string description, double lo,
-                       bool lo_open, double hi, bool hi_open) {
+ParamSpec number_param(std::string key, double def, std::string unit, std::string description, Range range) {
   ParamSpec s;
   s.key = std::move(key);
   s.kind = ParamKind::number;
   s.def = {def};
   s.unit = std::move(unit);
   s.description = std::move(description);
-  s.lo = lo, s.lo_open = lo_open, s.hi = hi, s.hi_open = hi_open;
+  s.lo = range.lo, s.lo_open = range.lo_open, s.hi = range.hi, s.hi_open = range.hi_open;
   return s;
 }
 
-ParamSpec integer_param(std::string key, long long def, long long lo, long long hi, std::string unit,
-                        std::string description) {
+ParamSpec integer_param(std::string key, long long def, std::string unit, std::string description,
+                        Range range) {
   ParamSpec s;
   s.key = std::move(key);
   s.kind = ParamKind::integer;
   s.def = {static_cast<double>(def)};
-  s.lo = static_cast<double>(lo), s.hi = static_cast<double>(hi);
+  s.lo = range.lo, s.lo_open = range.lo_open, s.hi = range.hi, s.hi_open = range.hi_open;
   s.unit = std::move(unit);
   s.description = std::move(description);
   return s;
@@ -128,7 +127,7 @@ ParamSpec text_param(std::string key, std::string def, std::string description) 
 }
 
 ParamSpec vector_param(std::string key, std::vector<double> def, int size, std::string unit,
-                       std::string description, double lo, bool lo_open) {
+                       std::string description, Range each) {
   ParamSpec s;
   s.key = std::move(key);
   s.kind = ParamKind::vector;
@@ -136,7 +135,7 @@ ParamSpec vector_param(std::string key, std::vector<double> def, int size, std::
   s.size = size;
   s.unit = std::move(unit);
   s.description = std::move(description);
-  s.lo = lo, s.lo_open = lo_open;
+  s.lo = each.lo, s.lo_open = each.lo_open, s.hi = each.hi, s.hi_open = each.hi_open;
   s.required = s.def.empty();
   return s;
 }

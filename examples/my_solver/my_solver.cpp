@@ -46,12 +46,13 @@ class WeightedPinv final : public ikb::Solver {
 
 const ikb::SolverEntry& my_wpinv_entry() {
   static const ikb::SolverEntry e{
-      "my-wpinv", "weighted pseudo-inverse W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹ṙ, W = H or I, clamped at the limits (plug-in example)",
-      /*takes_bounds=*/false, ikb::SolverKind::exact, /*solves_qp=*/false, /*section=*/"",
-      {ikb::boolean_param("kinetic", true, "W = H (least kinetic energy, eq. 5) if true, else W = I (eq. 2)"),
-       ikb::number_param("rank_tol", 1e-6, "", "singular values of JL⁻ᵀ below rank_tol · σ_max are cut", 0, true, 1,
-                         true)},
-      [](const ikb::ParamSet& ps, const ikb::SolverContext&) -> std::unique_ptr<ikb::Solver> {
+      .name = "my-wpinv",
+      .description = "weighted pseudo-inverse W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹ṙ, W = H or I, clamped at the limits (plug-in example)",
+      .takes_bounds = false, .kind = ikb::SolverKind::exact, .solves_qp = false,
+      .params = {ikb::boolean_param("kinetic", true, "W = H (least kinetic energy, eq. 5) if true, else W = I (eq. 2)"),
+                 ikb::number_param("rank_tol", 1e-6, "", "singular values of JL⁻ᵀ below rank_tol · σ_max are cut",
+                                   ikb::above(0).below(1))},
+      .make = [](const ikb::ParamSet& ps, const ikb::SolverContext&) -> std::unique_ptr<ikb::Solver> {
         return std::make_unique<WeightedPinv>(ps.boolean("kinetic"), ps.number("rank_tol"));
       }};
   return e;

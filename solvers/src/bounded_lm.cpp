@@ -85,8 +85,9 @@ const PositionSolverEntry& bounded_lm_entry() {
       .name = "bounded-lm",
       .description = "Levenberg-Marquardt on the 6-D pose error, joint limits as bounds (active set), random restarts",
       .section = "",
-      .params = {number_param("lambda_min", d.lambda_min, "m^2", "damping floor of λ = μ(‖e‖² + λ_min)", 0, true),
-                 integer_param("attempt_iterations", d.attempt_iterations, 1, 100000, "", "steps of one attempt before a random restart"),
+      .params = {number_param("lambda_min", d.lambda_min, "m^2", "damping floor of λ = μ(‖e‖² + λ_min)", above(0)),
+                 integer_param("attempt_iterations", d.attempt_iterations, "", "steps of one attempt before a random restart",
+                               at_least(1).at_most(100000)),
                  boolean_param("restarts", d.restarts, "restart from random postures (false: one attempt from the seed)")},
       .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<PositionSolver> {
         return std::make_unique<BoundedLm>(BoundedLmParams{ps.number("lambda_min"),

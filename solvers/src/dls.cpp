@@ -24,14 +24,14 @@ StepResult Dls::solve(const Problem& p, JointVec& qdot) {
 const SolverEntry& dls_entry() {
   static const DlsParams d;
   static const SolverEntry e{
-      "dls", "damped least squares, clamped at the position limits (eq. 3)",
-      /*takes_bounds=*/false, SolverKind::damped, /*solves_qp=*/false, "",
-      {number_param("lambda", d.lambda, "", "damping λ of eq. 3, applied when σ_min < threshold", 0, true),
-       number_param("threshold", d.threshold, "", "σ_min of J below which J counts as near singular", 0)},
-      [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
+      .name = "dls", .description = "damped least squares, clamped at the position limits (eq. 3)",
+      .takes_bounds = false, .kind = SolverKind::damped, .solves_qp = false,
+      .params = {number_param("lambda", d.lambda, "", "damping λ of eq. 3, applied when σ_min < threshold", above(0)),
+                 number_param("threshold", d.threshold, "", "σ_min of J below which J counts as near singular", at_least(0))},
+      .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<Dls>(DlsParams{ps.number("lambda"), ps.number("threshold")});
       },
-      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/850};
+      .step_ns = 850};
   return e;
 }
 

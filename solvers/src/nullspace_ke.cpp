@@ -33,13 +33,14 @@ StepResult NullspaceKe::solve(const Problem& p, JointVec& qdot) {
 const SolverEntry& nullspace_ke_entry() {
   static const NullspaceParams d;
   static const SolverEntry e{
-      "nullspace-ke", "pseudo-inverse plus null-space descent of the kinetic energy (ref. [4]), clamped",
-      /*takes_bounds=*/false, SolverKind::exact, /*solves_qp=*/false, "",
-      {number_param("gain", d.gain, "", "null-space gain k", 0)},
-      [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
+      .name = "nullspace-ke",
+      .description = "pseudo-inverse plus null-space descent of the kinetic energy (ref. [4]), clamped",
+      .takes_bounds = false, .kind = SolverKind::exact, .solves_qp = false,
+      .params = {number_param("gain", d.gain, "", "null-space gain k", at_least(0))},
+      .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<NullspaceKe>(NullspaceParams{ps.number("gain")});
       },
-      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/2600};
+      .step_ns = 2600};
   return e;
 }
 

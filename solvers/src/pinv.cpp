@@ -25,13 +25,14 @@ StepResult Pinv::solve(const Problem& p, JointVec& qdot) {
 const SolverEntry& pinv_entry() {
   static const PinvParams d;
   static const SolverEntry e{
-      "pinv", "SVD pseudo-inverse with a rank cut, clamped at the position limits (eq. 2)",
-      /*takes_bounds=*/false, SolverKind::exact, /*solves_qp=*/false, "",
-      {number_param("rank_tol", d.rank_tol, "", "singular values below rank_tol · σ_max are cut", 0, false, 1, true)},
-      [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
+      .name = "pinv", .description = "SVD pseudo-inverse with a rank cut, clamped at the position limits (eq. 2)",
+      .takes_bounds = false, .kind = SolverKind::exact, .solves_qp = false,
+      .params = {number_param("rank_tol", d.rank_tol, "", "singular values below rank_tol · σ_max are cut",
+                              at_least(0).below(1))},
+      .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<Pinv>(PinvParams{ps.number("rank_tol")});
       },
-      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/2300};
+      .step_ns = 2300};
   return e;
 }
 

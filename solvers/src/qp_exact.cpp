@@ -163,19 +163,20 @@ StepResult QpExact::solve_sized(const Problem& p, JointVec& qdot) {
 const SolverEntry& qp_exact_entry() {
   static const QpExactParams d;
   static const SolverEntry e{
-      "qp-exact", "min-kinetic-energy QP solved exactly by a warm-started active-set method (eqs. 5, 6, 9)",
-      /*takes_bounds=*/true, SolverKind::exact, /*solves_qp=*/true, "",
-      {integer_param("max_iter", d.max_iter, 1, 10000, "", "active-set changes per control step"),
-       number_param("kkt_tol", d.kkt_tol, "", "KKT residual accepted as solved", 0, true),
-       boolean_param("warm_start", d.warm_start, "start from the previous step's active set")},
-      [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
+      .name = "qp-exact",
+      .description = "min-kinetic-energy QP solved exactly by a warm-started active-set method (eqs. 5, 6, 9)",
+      .takes_bounds = true, .kind = SolverKind::exact, .solves_qp = true,
+      .params = {integer_param("max_iter", d.max_iter, "", "active-set changes per control step", at_least(1).at_most(10000)),
+                 number_param("kkt_tol", d.kkt_tol, "", "KKT residual accepted as solved", above(0)),
+                 boolean_param("warm_start", d.warm_start, "start from the previous step's active set")},
+      .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         QpExactParams p;
         p.max_iter = static_cast<int>(ps.integer("max_iter"));
         p.kkt_tol = ps.number("kkt_tol");
         p.warm_start = ps.boolean("warm_start");
         return std::make_unique<QpExact>(p);
       },
-      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/550};
+      .step_ns = 550};
   return e;
 }
 

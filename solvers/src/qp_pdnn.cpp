@@ -164,13 +164,14 @@ StepResult QpPdnn::solve(const Problem& p, JointVec& qdot) {
 const SolverEntry& qp_pdnn_entry() {
   static const PdnnParams d;
   static const SolverEntry e{
-      "qp-pdnn", "min-kinetic-energy QP by Zhang's primal-dual neural network (eqs. 11-19)",
-      /*takes_bounds=*/true, SolverKind::exact, /*solves_qp=*/true, "",
-      {number_param("gamma", d.gamma, "1/s", "network gain γ of eq. 17", 0, true),
-       integer_param("iterations", d.iterations, 1, 100000, "", "network integration steps of length Δt per control step"),
-       choice_param("integrator", "euler", {"euler", "rk4"}, "eq. 19 (forward Euler, the paper) or classic Runge-Kutta 4"),
-       number_param("dual_bound", d.dual_bound, "", "bound ṙ⁺ of the dual variables in Ω (eq. 12)", 0, true)},
-      [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
+      .name = "qp-pdnn", .description = "min-kinetic-energy QP by Zhang's primal-dual neural network (eqs. 11-19)",
+      .takes_bounds = true, .kind = SolverKind::exact, .solves_qp = true,
+      .params = {number_param("gamma", d.gamma, "1/s", "network gain γ of eq. 17", above(0)),
+                 integer_param("iterations", d.iterations, "", "network integration steps of length Δt per control step",
+                               at_least(1).at_most(100000)),
+                 choice_param("integrator", "euler", {"euler", "rk4"}, "eq. 19 (forward Euler, the paper) or classic Runge-Kutta 4"),
+                 number_param("dual_bound", d.dual_bound, "", "bound ṙ⁺ of the dual variables in Ω (eq. 12)", above(0))},
+      .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         PdnnParams p;
         p.gamma = ps.number("gamma");
         p.iterations = static_cast<int>(ps.integer("iterations"));
@@ -178,9 +179,8 @@ const SolverEntry& qp_pdnn_entry() {
         p.dual_bound = ps.number("dual_bound");
         return std::make_unique<QpPdnn>(p);
       },
-      /*check=*/nullptr,
-      /*settle_calls=*/10000000,  // up to 10⁴ s of network time at Δt = 1 ms (contract: until θ̇ settles)
-      /*step_ns=*/400};
+      .settle_calls = 10000000,  // up to 10⁴ s of network time at Δt = 1 ms (contract: until θ̇ settles)
+      .step_ns = 400};
   return e;
 }
 

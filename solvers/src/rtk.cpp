@@ -84,17 +84,17 @@ StepResult Rtk::solve(const Problem& p, JointVec& qdot) {
 const SolverEntry& rtk_entry() {
   static const RtkParams d;
   static const SolverEntry e{
-      "rtk", "LASA Robot ToolKit IKSubSolver: eigenvalue cut/fade, locks joints at their limits",
-      /*takes_bounds=*/false, SolverKind::damped, /*solves_qp=*/false, "",
-      {number_param("cut", d.cut, "", "eigenvalue ratio λᵢ/λ₀ below which a direction is dropped", 0),
-       number_param("fade", d.fade, "", "ratio below which the inverse eigenvalue fades linearly (> cut)", 0, true)},
-      [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
+      .name = "rtk", .description = "LASA Robot ToolKit IKSubSolver: eigenvalue cut/fade, locks joints at their limits",
+      .takes_bounds = false, .kind = SolverKind::damped, .solves_qp = false,
+      .params = {number_param("cut", d.cut, "", "eigenvalue ratio λᵢ/λ₀ below which a direction is dropped", at_least(0)),
+                 number_param("fade", d.fade, "", "ratio below which the inverse eigenvalue fades linearly (> cut)", above(0))},
+      .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<Rtk>(RtkParams{ps.number("cut"), ps.number("fade")});
       },
-      [](const ParamSet& ps) {
+      .check = [](const ParamSet& ps) {
         if (!(ps.number("fade") > ps.number("cut"))) throw ParamError("fade", "must be > cut");
       },
-      /*settle_calls=*/1, /*step_ns=*/1100};
+      .step_ns = 1100};
   return e;
 }
 

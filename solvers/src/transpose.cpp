@@ -18,13 +18,13 @@ StepResult JacobianTranspose::solve(const Problem& p, JointVec& qdot) {
 const SolverEntry& transpose_entry() {
   static const TransposeParams d;
   static const SolverEntry e{
-      "transpose", "Jacobian transpose with gain alpha, clamped at the position limits (eq. 4)",
-      /*takes_bounds=*/false, SolverKind::descent, /*solves_qp=*/false, "",
-      {number_param("alpha", d.alpha, "rad/(s·m)", "gain α of eq. 4", 0, true)},
-      [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
+      .name = "transpose", .description = "Jacobian transpose with gain alpha, clamped at the position limits (eq. 4)",
+      .takes_bounds = false, .kind = SolverKind::descent, .solves_qp = false,
+      .params = {number_param("alpha", d.alpha, "rad/(s·m)", "gain α of eq. 4", above(0))},
+      .make = [](const ParamSet& ps, const SolverContext&) -> std::unique_ptr<Solver> {
         return std::make_unique<JacobianTranspose>(TransposeParams{ps.number("alpha")});
       },
-      /*check=*/nullptr, /*settle_calls=*/1, /*step_ns=*/600};
+      .step_ns = 600};
   return e;
 }
 

@@ -40,9 +40,10 @@ class Broken final : public ikb::Solver {
 template <Breaks B>
 const ikb::SolverEntry& entry(const char* name, const char* what, bool takes_bounds) {
   static const ikb::SolverEntry e{
-      name, what, takes_bounds, ikb::SolverKind::exact, /*solves_qp=*/false, "",
-      {ikb::number_param("scale", 1.0, "", "factor on θ̇ (1: the minimum-norm solution)", 0, true, 10)},
-      [](const ikb::ParamSet& ps, const ikb::SolverContext&) -> std::unique_ptr<ikb::Solver> {
+      .name = name, .description = what, .takes_bounds = takes_bounds, .kind = ikb::SolverKind::exact,
+      .solves_qp = false,
+      .params = {ikb::number_param("scale", 1.0, "", "factor on θ̇ (1: the minimum-norm solution)", ikb::above(0).at_most(10))},
+      .make = [](const ikb::ParamSet& ps, const ikb::SolverContext&) -> std::unique_ptr<ikb::Solver> {
         return std::make_unique<Broken>(B, ps.number("scale"));
       }};
   return e;

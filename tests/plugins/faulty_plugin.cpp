@@ -81,10 +81,10 @@ class Faulty final : public ikb::Solver {
 template <Fault F>
 const ikb::SolverEntry& entry(const char* name, const char* what) {
   static const ikb::SolverEntry e{
-      name, what, /*takes_bounds=*/false, ikb::SolverKind::exact, /*solves_qp=*/false, "",
-      {ikb::integer_param("after", 2000, 1, 1000000000000LL, "",
-                          "the call from which the fault strikes (crash, hang, exit kinds)")},
-      [](const ikb::ParamSet& ps, const ikb::SolverContext&) -> std::unique_ptr<ikb::Solver> {
+      .name = name, .description = what, .takes_bounds = false, .kind = ikb::SolverKind::exact, .solves_qp = false,
+      .params = {ikb::integer_param("after", 2000, "", "the call from which the fault strikes (crash, hang, exit kinds)",
+                                    ikb::at_least(1).at_most(1e12))},
+      .make = [](const ikb::ParamSet& ps, const ikb::SolverContext&) -> std::unique_ptr<ikb::Solver> {
         return std::make_unique<Faulty>(F, static_cast<long long>(ps.integer("after")));
       }};
   return e;

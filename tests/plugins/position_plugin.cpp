@@ -39,7 +39,7 @@ const ikb::PositionSolverEntry& newton_entry() {
       .name = "plugin-newton",
       .description = "test plug-in: damped Newton on the pose error, clamped at the limits",
       .section = "",
-      .params = {ikb::number_param("damping", 1e-6, "m^2", "damping added to J Jᵀ", 0, false, 1, false)},
+      .params = {ikb::number_param("damping", 1e-6, "m^2", "damping added to J Jᵀ", ikb::at_least(0).at_most(1))},
       .make = [](const ikb::ParamSet& ps, const ikb::SolverContext&) -> std::unique_ptr<ikb::PositionSolver> {
         return std::make_unique<PluginNewton>(ps.number("damping"));
       }};

@@ -56,7 +56,7 @@ const TrajectoryEntry& circle_entry() {
       "normal n (first on a tie), projected onto the plane; v = n × u; θ = rate·t + phase is "
       "measured from u towards v (n = z: u = x, v = y).",
       {vector_param("center", {0.0, 0.5, 0.6}, 3, "m", "center of the circle"),
-       number_param("radius", 0.1, "m", "radius", 0.0, true),
+       number_param("radius", 0.1, "m", "radius", above(0.0)),
        vector_param("normal", {0.0, 0.0, 1.0}, 3, "", "normal of the plane (non-zero; normalised)"),
        number_param("rate", 0.5, "rad/s", "angular rate dθ/dt, non-zero; negative turns clockwise about the normal"),
        number_param("phase", 0.0, "rad", "θ at t = 0")},

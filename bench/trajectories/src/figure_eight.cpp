@@ -43,10 +43,10 @@ const TrajectoryEntry& figure_eight_entry() {
       "figure_eight",
       "The paper's figure-eight, eq. 29: x = A sin(sin²kt), y = A cos(sin²kt), z = C + D sin 4kt; "
       "period π/k.",
-      {number_param("A", 0.5, "m", "size of the figure in x and y (eq. 29)", 0.0, true),
+      {number_param("A", 0.5, "m", "size of the figure in x and y (eq. 29)", above(0.0)),
        number_param("C", 0.6, "m", "height of its centre, z (eq. 29)"),
        number_param("D", 0.2, "m", "amplitude of the z oscillation (eq. 29)"),
-       number_param("k", 0.4, "1/s", "rate; one cycle takes π/k (eq. 29)", 0.0, true)},
+       number_param("k", 0.4, "1/s", "rate; one cycle takes π/k (eq. 29)", above(0.0))},
       [](const ParamSet& p) -> std::unique_ptr<Trajectory> { return std::make_unique<FigureEightPath>(p); }};
   return entry;
 }

@@ -38,7 +38,7 @@ const TrajectoryEntry& line_entry() {
       "at both ends); period = `period`.",
       {vector_param("from", {-0.2, 0.5, 0.6}, 3, "m", "start (and end) of each cycle, t = 0"),
        vector_param("to", {0.2, 0.5, 0.6}, 3, "m", "the far end, reached at t = period/2"),
-       number_param("period", 8.0, "s", "duration of one cycle there and back", 0.0, true)},
+       number_param("period", 8.0, "s", "duration of one cycle there and back", above(0.0))},
       [](const ParamSet& p) -> std::unique_ptr<Trajectory> { return std::make_unique<Line>(p); }};
   return entry;
 }

@@ -75,8 +75,8 @@ const TrajectoryEntry& lissajous_entry() {
       "m ω_i/ω_min is an integer for some m ≤ 1000 (to 1e-9 relative); else not periodic, and "
       "2π/ω_min of the slowest moving axis.",
       {vector_param("center", {0.0, 0.5, 0.6}, 3, "m", "center of the figure"),
-       vector_param("amplitude", {0.2, 0.0, 0.1}, 3, "m", "amplitude per axis", 0.0),
-       vector_param("frequency", {0.4, 0.0, 0.8}, 3, "rad/s", "angular frequency per axis (at least one > 0)", 0.0),
+       vector_param("amplitude", {0.2, 0.0, 0.1}, 3, "m", "amplitude per axis", at_least(0.0)),
+       vector_param("frequency", {0.4, 0.0, 0.8}, 3, "rad/s", "angular frequency per axis (at least one > 0)", at_least(0.0)),
        vector_param("phase", {0.0, 0.0, 0.0}, 3, "rad", "phase per axis at t = 0")},
       [](const ParamSet& p) -> std::unique_ptr<Trajectory> { return std::make_unique<Lissajous>(p); }};
   return entry;

@@ -61,7 +61,7 @@ const std::vector<ParamSpec>& orientation_params() {
                    "frame of `axis`: the world, or the flange's orientation at the start"),
       required_number(number_param("angle", 0.0, "rad",
                                    "φ at period/2: the rotation away from the start orientation and back")),
-      number_param("period", 8.0, "s", "duration of one rotation there and back", 0.0, true)};
+      number_param("period", 8.0, "s", "duration of one rotation there and back", above(0.0))};
   return specs;
 }
 

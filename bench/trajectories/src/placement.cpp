@@ -51,7 +51,7 @@ const std::vector<ParamSpec>& placement_params() {
     return std::vector<ParamSpec>{
         center,
         number_param("scale", 1.0, "", "size factor about that midpoint (positions, speeds and accelerations)",
-                     0.0, true),
+                     above(0.0)),
         vector_param("rotation", {0.0, 0.0, 0.0}, 3, "rad",
                      "rotation of the path about that midpoint, as a rotation vector (unit axis × angle; "
                      "[0, 0, 1.57] turns it a quarter turn about the world z axis)")};

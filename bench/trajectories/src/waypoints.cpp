@@ -96,7 +96,7 @@ const TrajectoryEntry& waypoints_entry() {
       "and last point, held at the last point after the last time; period = the last time (not "
       "periodic).",
       {points_param("points", 2, "m", "the points [x, y, z] to pass through, in order"),
-       vector_param("times", {}, -1, "s", "time of each point: one per point, the first 0, increasing strictly", 0.0)},
+       vector_param("times", {}, -1, "s", "time of each point: one per point, the first 0, increasing strictly", at_least(0.0))},
       [](const ParamSet& p) -> std::unique_ptr<Trajectory> { return std::make_unique<Waypoints>(p); }};
   return entry;
 }

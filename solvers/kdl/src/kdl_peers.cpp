@@ -215,11 +215,12 @@ std::vector<ParamSpec> kdl_params() {
   const KdlParams d;
   return {text_param("base", d.base, "URDF link the chain starts at"),
           text_param("tip", d.tip, "URDF link the chain ends at (the flange)"),
-          number_param("lambda", d.lambda, "", "kdl-wdls damping λ", 0, true),
-          number_param("nso_alpha", d.nso_alpha, "", "kdl-nso null-space gain", 0),
-          number_param("eps", 1e-5, "", "kdl-nr-jl, kdl-lma: KDL's stop tolerance on each component of the pose error", 0, true),
-          number_param("lma_rotation_weight", 1.0, "", "kdl-lma: task weight of the rotation rows (KDL's default 0.01)", 0, true),
-          integer_param("lma_maxiter", 500, 1, 1000000, "", "kdl-lma: iterations of one CartToJnt call (KDL's default)")};
+          number_param("lambda", d.lambda, "", "kdl-wdls damping λ", above(0)),
+          number_param("nso_alpha", d.nso_alpha, "", "kdl-nso null-space gain", at_least(0)),
+          number_param("eps", 1e-5, "", "kdl-nr-jl, kdl-lma: KDL's stop tolerance on each component of the pose error", above(0)),
+          number_param("lma_rotation_weight", 1.0, "", "kdl-lma: task weight of the rotation rows (KDL's default 0.01)", above(0)),
+          integer_param("lma_maxiter", 500, "", "kdl-lma: iterations of one CartToJnt call (KDL's default)",
+                        at_least(1).at_most(1000000))};
 }
 
 KdlParams kdl_params_of(const ParamSet& ps, const SolverContext& ctx) {
@@ -255,14 +256,19 @@ std::unique_ptr<Solver> make_peer(const ParamSet& ps, const SolverContext& ctx) 
 
 std::span<const SolverEntry* const> kdl_solvers() {
   static const SolverEntry pinv{
-      "kdl-pinv", "Orocos KDL ChainIkSolverVel_pinv (own Jacobian; m = 3 also holds the orientation), clamped",
-      false, SolverKind::exact, false, "kdl", kdl_params(), make_peer<KdlPinv>, nullptr, 1, /*step_ns=*/22900};
+      .name = "kdl-pinv",
+      .description = "Orocos KDL ChainIkSolverVel_pinv (own Jacobian; m = 3 also holds the orientation), clamped",
+      .takes_bounds = false, .kind = SolverKind::exact, .solves_qp = false, .section = "kdl", .params = kdl_params(),
+      .make = make_peer<KdlPinv>, .step_ns = 22900};
   static const SolverEntry wdls{
-      "kdl-wdls", "Orocos KDL ChainIkSolverVel_wdls, lambda, task weights for m = 3, clamped",
-      false, SolverKind::damped, false, "kdl", kdl_params(), make_peer<KdlWdls>, nullptr, 1, /*step_ns=*/5300};
+      .name = "kdl-wdls", .description = "Orocos KDL ChainIkSolverVel_wdls, lambda, task weights for m = 3, clamped",
+      .takes_bounds = false, .kind = SolverKind::damped, .solves_qp = false, .section = "kdl", .params = kdl_params(),
+      .make = make_peer<KdlWdls>, .step_ns = 5300};
   static const SolverEntry nso{
-      "kdl-nso", "Orocos KDL ChainIkSolverVel_pinv_nso, null space towards mid-range (m = 3 also holds the orientation), clamped",
-      false, SolverKind::exact, false, "kdl", kdl_params(), make_peer<KdlNso>, nullptr, 1, /*step_ns=*/8200};
+      .name = "kdl-nso",
+      .description = "Orocos KDL ChainIkSolverVel_pinv_nso, null space towards mid-range (m = 3 also holds the orientation), clamped",
+      .takes_bounds = false, .kind = SolverKind::exact, .solves_qp = false, .section = "kdl", .params = kdl_params(),
+      .make = make_peer<KdlNso>, .step_ns = 8200};
   static const std::array<const SolverEntry*, 3> list{&pinv, &wdls, &nso};
   return list;
 }

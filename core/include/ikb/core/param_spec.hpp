@@ -53,19 +53,31 @@ struct ParamSpec {
 // back to the same double ("0.5", "1e-07").
 std::string number_text(double v);
 
+// The range of a number, an integer or each element of a vector, named rather than positional:
+// above(0) is (0, ∞), at_least(0) is [0, ∞), at_least(0).below(1) is [0, 1),
+// at_least(1).at_most(100) is [1, 100]; Range{} is unbounded.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;
+
+  constexpr Range below(double v) const { return {lo, v, lo_open, true}; }
+  constexpr Range at_most(double v) const { return {lo, v, lo_open, false}; }
+};
+constexpr Range above(double v) { return {.lo = v, .lo_open = true}; }
+constexpr Range at_least(double v) { return {.lo = v}; }
+
 // Shorthands for declaring specs in a table.
 ParamSpec number_param(std::string key, double def, std::string unit, std::string description,
-                       double lo = -std::numeric_limits<double>::infinity(), bool lo_open = false,
-                       double hi = std::numeric_limits<double>::infinity(), bool hi_open = false);
-ParamSpec integer_param(std::string key, long long def, long long lo, long long hi, std::string unit,
-                        std::string description);
+                       Range range = {});
+ParamSpec integer_param(std::string key, long long def, std::string unit, std::string description,
+                        Range range);
 ParamSpec boolean_param(std::string key, bool def, std::string description);
 ParamSpec choice_param(std::string key, std::string def, std::vector<std::string> choices,
                        std::string description);
 ParamSpec text_param(std::string key, std::string def, std::string description);
 ParamSpec vector_param(std::string key, std::vector<double> def, int size, std::string unit,
-                       std::string description,
-                       double lo = -std::numeric_limits<double>::infinity(), bool lo_open = false);
+                       std::string description, Range each = {});
 ParamSpec points_param(std::string key, int min_count, std::string unit, std::string description);
 
 // A cross-field or semantic error found by a factory ("times: must increase strictly"): the

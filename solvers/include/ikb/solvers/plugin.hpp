@@ -21,9 +21,11 @@ namespace ikb {
 
 // Bump whenever Solver, StepResult, SolverEntry, SolverContext, Problem, ParamSpec, ParamSet,
 // Status, PositionSolver, PoseQuery, PoseOutcome, PositionSolverEntry, SerialChain or
-// PluginRegistry change layout or meaning: a plug-in is binary code against them.
-// 2: SolverEntry::step_ns (0.2.1); 3: position solvers (PluginRegistry::add_position, 0.3.0).
-inline constexpr int kPluginInterfaceVersion = 3;
+// PluginRegistry change layout or meaning, or a host function a plug-in calls changes signature:
+// a plug-in is binary code against them.
+// 2: SolverEntry::step_ns (0.2.1); 3: position solvers (PluginRegistry::add_position, 0.3.0);
+// 4: number_param, integer_param and vector_param take a Range (above(0), at_least(1).at_most(9)).
+inline constexpr int kPluginInterfaceVersion = 4;
 
 // The sizes and alignments a plug-in and its host must agree on (catches a mismatch of compiler
 // flags, e.g. -march=native changing Eigen's alignment, that the version number cannot).

@@ -37,7 +37,7 @@ struct SolverEntry {
   SolverKind kind = SolverKind::exact;
   bool solves_qp = false;   // returns the minimiser of eqs. 5, 6, 9 (checked against qp-exact)
   // The `solver_params:` section it reads ("" = its name; the KDL peers share "kdl").
-  std::string section;
+  std::string section{};  // ({}: a table may leave it out without -Wmissing-field-initializers)
   std::vector<ParamSpec> params;
   // Builds the solver from checked values; throws InputError / ParamError at set-up.
   std::unique_ptr<Solver> (*make)(const ParamSet& params, const SolverContext& context);
