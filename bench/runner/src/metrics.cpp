@@ -322,22 +322,25 @@ void add_pose_reaching_metrics(std::vector<MetricEntry>& t) {
     const char* unit;
     const char* description;
     Q::What what;
-    const char* column;
-    double scale;
-    const char* format;
+    // The printed table's column: header, scale, printf format (none by default).
+    struct Column {
+      const char* header = "";
+      double scale = 1;
+      const char* format = "";
+    } column = {};
   };
   const Def defs[] = {
-      {"pose_queries", "", "pose reaching: queries run", Q::count, "", 1, ""},
-      {"solve_rate", "", "pose reaching: share of the queries reached (FK within the tolerance, joints within the limits, checked by the runner)", Q::rate, "solved[%]", 100, "%9.2f"},
-      {"mean_query_time_s", "s", "pose reaching: mean wall time over all queries (a failure counts at the time it took)", Q::mean_time, "mean[us]", 1e6, "%9.1f"},
-      {"mean_time_per_solved_s", "s", "pose reaching: total wall time / queries reached (the figure TRAC-IK's test program prints)", Q::mean_time_solved, "per-solved[us]", 1e6, "%15.1f"},
-      {"median_solved_query_time_s", "s", "pose reaching: median wall time of the queries reached", Q::median_time, "median[us]", 1e6, "%11.1f"},
+      {"pose_queries", "", "pose reaching: queries run", Q::count},
+      {"solve_rate", "", "pose reaching: share of the queries reached (FK within the tolerance, joints within the limits, checked by the runner)", Q::rate, {"solved[%]", 100, "%9.2f"}},
+      {"mean_query_time_s", "s", "pose reaching: mean wall time over all queries (a failure counts at the time it took)", Q::mean_time, {"mean[us]", 1e6, "%9.1f"}},
+      {"mean_time_per_solved_s", "s", "pose reaching: total wall time / queries reached (the figure TRAC-IK's test program prints)", Q::mean_time_solved, {"per-solved[us]", 1e6, "%15.1f"}},
+      {"median_solved_query_time_s", "s", "pose reaching: median wall time of the queries reached", Q::median_time, {"median[us]", 1e6, "%11.1f"}},
       {"p99_solved_query_time_s", "s", "pose reaching: 99th percentile of the wall time of the queries reached", Q::p99_time, "p99[us]", 1e6, "%9.1f"},
-      {"mean_query_iterations", "", "pose reaching: mean iterations per query (all restarts)", Q::iterations, "iter", 1, "%8.1f"},
-      {"mean_query_restarts", "", "pose reaching: mean random restarts per query", Q::restarts, "restarts", 1, "%9.2f"},
-      {"max_position_error_solved_m", "m", "pose reaching: max ‖Δp‖ over the queries reached", Q::max_position_solved, "", 1, ""},
-      {"max_orientation_error_solved_rad", "rad", "pose reaching: max rotation angle over the queries reached", Q::max_orientation_solved, "", 1, ""},
-      {"unverified_claims", "", "pose reaching: queries the solver said it reached that the runner's check refused", Q::unverified, "false+", 1, "%7.0f"},
+      {"mean_query_iterations", "", "pose reaching: mean iterations per query (all restarts)", Q::iterations, {"iter", 1, "%8.1f"}},
+      {"mean_query_restarts", "", "pose reaching: mean random restarts per query", Q::restarts, {"restarts", 1, "%9.2f"}},
+      {"max_position_error_solved_m", "m", "pose reaching: max ‖Δp‖ over the queries reached", Q::max_position_solved},
+      {"max_orientation_error_solved_rad", "rad", "pose reaching: max rotation angle over the queries reached", Q::max_orientation_solved},
+      {"unverified_claims", "", "pose reaching: queries the solver said it reached that the runner's check refused", Q::unverified, {"false+", 1, "%7.0f"}},
   };
   for (const Def& d : defs)
     t.push_back(MetricEntry{.key = d.key,
@@ -346,9 +349,9 @@ void add_pose_reaching_metrics(std::vector<MetricEntry>& t) {
                             .kind = d.what == Q::count || d.what == Q::unverified ? MetricKind::count : MetricKind::real,
                             .machine_dependent = d.what != Q::count,
                             .gate = MetricGate::none,
-                            .column = d.column,
-                            .column_scale = d.scale,
-                            .column_format = d.format,
+                            .column = d.column.header,
+                            .column_scale = d.column.scale,
+                            .column_format = d.column.format,
                             .make = [w = d.what](const MetricContext& c) { return std::make_unique<Q>(w, c); },
                             .scope = MetricScope::pose_reaching});
 }
@@ -366,44 +369,55 @@ MetricEntry time_in(Status s) {
   const std::string name(to_string(s));
   std::string key = "time_" + name + "_s";
   std::replace(key.begin(), key.end(), '-', '_');
-  return {key, "s", "time with solver status " + name + ": solves × Δt (approach included)", MetricKind::real,
-          false, MetricGate::exact, "", 1, "",
-          [s](const MetricContext& c) { return std::make_unique<TimeInStatus>(s, c.dt); }};
+  return {.key = key,
+          .unit = "s",
+          .description = "time with solver status " + name + ": solves × Δt (approach included)",
+          .gate = MetricGate::exact,
+          .make = [s](const MetricContext& c) { return std::make_unique<TimeInStatus>(s, c.dt); }};
 }
 
 std::vector<MetricEntry> make_table() {
   using K = MetricKind;
   using G = MetricGate;
   std::vector<MetricEntry> t = {
-      {"steps", "", "rows of the trace: control steps taken, approach included", K::count, false, G::exact, "", 1, "",
-       with_context<CountRows>(+[](const StepSample&, const MetricContext&) { return true; })},
-      {"mean_error_m", "m", "Δr of eq. 31: mean of ‖r − r_d‖ over the rows of [0, T] (rectangle rule)", K::real,
-       false, G::tolerance, "Δr[mm]", 1e3, "%8.3f",
-       with<MeanOverMain>(+[](const StepSample& s) { return s.err; })},
-      {"max_error_m", "m", "peak ‖r − r_d‖ over [0, T]", K::real, false, G::tolerance, "peak[mm]", 1e3, "%9.3f",
-       with<MaxOverMain>(+[](const StepSample& s) { return s.err; })},
-      {"mean_kinetic_energy", "J", "mean of ½θ̇ᵀHθ̇ over [0, T], H of the scenario (eq. 5) (θ̇: the realised joint velocity of the row, the trace's dq; cmd_dq is the solver's command)", K::real, false,
-       G::tolerance, "mean KE[J]", 1, "%10.5f",
-       with<MeanOverMain>(+[](const StepSample& s) { return s.ke; })},
-      {"mean_kinetic_energy_true", "J", "mean of ½θ̇ᵀM(θ)θ̇ over [0, T], M the model's joint-space inertia",
-       K::real, false, G::none, "", 1, "", with<MeanOverMain>(+[](const StepSample& s) { return s.ke_true; })},
-      {"min_limit_margin_rad", "rad", "min over rows and joints of the distance to the nearest position limit",
-       K::real, false, G::tolerance, "margin[deg]", 180.0 / 3.14159265358979323846, "%11.2f",
-       with_context<MinLimitMargin>()},
-      {"position_limit_violations", "", "rows with some joint beyond its position limit", K::count, false,
-       G::exact, "pos viol", 1, "%9.0f",
-       with_context<CountRows>(+[](const StepSample& s, const MetricContext& c) {
+      {.key = "steps", .unit = "", .description = "rows of the trace: control steps taken, approach included",
+       .kind = K::count, .gate = G::exact,
+       .make = with_context<CountRows>(+[](const StepSample&, const MetricContext&) { return true; })},
+      {.key = "mean_error_m", .unit = "m",
+       .description = "Δr of eq. 31: mean of ‖r − r_d‖ over the rows of [0, T] (rectangle rule)", .gate = G::tolerance,
+       .column = "Δr[mm]", .column_scale = 1e3, .column_format = "%8.3f",
+       .make = with<MeanOverMain>(+[](const StepSample& s) { return s.err; })},
+      {.key = "max_error_m", .unit = "m", .description = "peak ‖r − r_d‖ over [0, T]", .gate = G::tolerance,
+       .column = "peak[mm]", .column_scale = 1e3, .column_format = "%9.3f",
+       .make = with<MaxOverMain>(+[](const StepSample& s) { return s.err; })},
+      {.key = "mean_kinetic_energy", .unit = "J",
+       .description = "mean of ½θ̇ᵀHθ̇ over [0, T], H of the scenario (eq. 5) (θ̇: the realised joint velocity of the row, the trace's dq; cmd_dq is the solver's command)",
+       .gate = G::tolerance, .column = "mean KE[J]", .column_format = "%10.5f",
+       .make = with<MeanOverMain>(+[](const StepSample& s) { return s.ke; })},
+      {.key = "mean_kinetic_energy_true", .unit = "J",
+       .description = "mean of ½θ̇ᵀM(θ)θ̇ over [0, T], M the model's joint-space inertia",
+       .make = with<MeanOverMain>(+[](const StepSample& s) { return s.ke_true; })},
+      {.key = "min_limit_margin_rad", .unit = "rad",
+       .description = "min over rows and joints of the distance to the nearest position limit", .gate = G::tolerance,
+       .column = "margin[deg]", .column_scale = 180.0 / 3.14159265358979323846, .column_format = "%11.2f",
+       .make = with_context<MinLimitMargin>()},
+      {.key = "position_limit_violations", .unit = "", .description = "rows with some joint beyond its position limit",
+       .kind = K::count, .gate = G::exact, .column = "pos viol", .column_format = "%9.0f",
+       .make = with_context<CountRows>(+[](const StepSample& s, const MetricContext& c) {
          return ((*s.q - c.limits.lower).cwiseMin(c.limits.upper - *s.q).array() < 0).any();
        })},
-      {"velocity_limit_violations", "", "rows with some realised |θ̇ᵢ| beyond its velocity limit", K::count, false, G::exact,
-       "vel viol", 1, "%9.0f",
-       with_context<CountRows>(+[](const StepSample& s, const MetricContext& c) {
+      {.key = "velocity_limit_violations", .unit = "",
+       .description = "rows with some realised |θ̇ᵢ| beyond its velocity limit", .kind = K::count, .gate = G::exact,
+       .column = "vel viol", .column_format = "%9.0f",
+       .make = with_context<CountRows>(+[](const StepSample& s, const MetricContext& c) {
          return (s.dq->cwiseAbs().array() > c.limits.velocity.array()).any();
        })},
-      {"peak_joint_speed", "rad/s", "peak ‖θ̇‖₂ of the realised θ̇ over the rows of [0, T]", K::real, false, G::none, "", 1, "",
-       with<MaxOverMain>(+[](const StepSample& s) { return s.dq->norm(); })},
-      {"peak_joint_speed_ratio", "", "peak over the rows of [0, T] and the joints of |θ̇ᵢ| / θ̇maxᵢ (the velocity limits)",
-       K::real, false, G::none, "", 1, "", [](const MetricContext& c) {
+      {.key = "peak_joint_speed", .unit = "rad/s",
+       .description = "peak ‖θ̇‖₂ of the realised θ̇ over the rows of [0, T]",
+       .make = with<MaxOverMain>(+[](const StepSample& s) { return s.dq->norm(); })},
+      {.key = "peak_joint_speed_ratio", .unit = "",
+       .description = "peak over the rows of [0, T] and the joints of |θ̇ᵢ| / θ̇maxᵢ (the velocity limits)",
+       .make = [](const MetricContext& c) {
          const JointVec inv = c.limits.velocity.cwiseInverse();
          struct Peak final : MetricAccumulator {
            JointVec inv;
@@ -419,47 +433,51 @@ std::vector<MetricEntry> make_table() {
          };
          return std::make_unique<Peak>(inv);
        }},
-      {"peak_joint_acceleration", "rad/s^2",
-       "peak ‖θ̈‖₂ over [0, T], θ̈ = (θ̇ᵢ − θ̇ᵢ₋₁)/Δt between consecutive rows of [0, T] (smoothness)", K::real,
-       false, G::none, "", 1, "", with_context<PeakJointAcceleration>()},
-      {"longest_stall_s", "s",
-       "longest time in [0, T] the arm stood still (‖θ̇‖ ≤ 1e-3 rad/s) while its target moved (‖ṙ_d‖ ≥ 1e-3 m/s, "
-       "from consecutive rows): a solver stuck, not lagging (rows × Δt)",
-       K::real, false, G::none, "", 1, "", with_context<LongestStall>()},
-      {"mean_rotation_error_rad", "rad",
-       "mean over [0, T] of the angle between the flange's orientation and the desired one (pose task: the held "
-       "start orientation or the trajectory's orientation path R_d(t); position task: the start orientation, "
-       "not tracked)",
-       K::real, false, G::none, "", 1, "", with<MeanOverMain>(+[](const StepSample& s) { return s.err_rot; })},
-      {"max_rotation_error_rad", "rad", "peak over [0, T] of that angle (see mean_rotation_error_rad)", K::real,
-       false, G::none, "", 1, "", with<MaxOverMain>(+[](const StepSample& s) { return s.err_rot; })},
-      {"mean_error_reachable_m", "m",
-       "Δr over the rows of [0, T] whose r_d is within the stretched reach R of the shoulder (see max_beyond_reach_m)",
-       K::real, false, G::none, "", 1, "", with_context<OverReach>(true, OverReach::mean_error)},
-      {"mean_error_unreachable_m", "m", "Δr over the rows of [0, T] whose r_d is beyond the reach (null if none)",
-       K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::mean_error)},
-      {"max_error_unreachable_m", "m", "peak ‖r − r_d‖ over the rows of [0, T] whose r_d is beyond the reach",
-       K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::max_error)},
-      {"max_beyond_reach_m", "m",
-       "max over [0, T] of d(r_d) − R where > 0 (d: the distance from r_d to the shoulder, joint 2's anchor, "
-       "on its arc about joint 1's axis; R: the largest shoulder-to-flange distance within the ranges of "
-       "joints 2..n); null if r_d never leaves the reach",
-       K::real, false, G::none, "", 1, "", with_context<OverReach>(false, OverReach::max_beyond)},
-      {"time_unreachable_s", "s", "time in [0, T] with r_d beyond the reach (rows × Δt)", K::real, false, G::none,
-       "", 1, "", with_context<OverReach>(false, OverReach::time)},
-      {"peak_joint_speed_ratio_reachable", "",
-       "peak_joint_speed_ratio over the rows of [0, T] whose r_d is within the reach (the singularity's own "
-       "effect, apart from the geometry's beyond it)",
-       K::real, false, G::none, "", 1, "", with_context<OverReach>(true, OverReach::speed_ratio)},
-      {"peak_joint_speed_ratio_unreachable", "",
-       "peak_joint_speed_ratio over the rows of [0, T] whose r_d is beyond the reach (null if none)", K::real, false,
-       G::none, "", 1, "", with_context<OverReach>(false, OverReach::speed_ratio)},
-      {"solve_time_ns_mean", "ns", "mean wall-clock time of a solve (steady_clock around the call)", K::real, true,
-       G::none, "solve[ns]", 1, "%10.0f", with_context<SolveTime>(false)},
-      {"solve_time_ns_p99", "ns", "99th percentile of the solve times", K::real, true, G::none, "p99[ns]", 1,
-       "%10.0f", with_context<SolveTime>(true)},
-      {"completed_s", "s", "t of the last row + Δt (= T unless the run diverged)", K::real, false, G::none, "", 1,
-       "", [](const MetricContext& c) {
+      {.key = "peak_joint_acceleration", .unit = "rad/s^2",
+       .description = "peak ‖θ̈‖₂ over [0, T], θ̈ = (θ̇ᵢ − θ̇ᵢ₋₁)/Δt between consecutive rows of [0, T] (smoothness)",
+       .make = with_context<PeakJointAcceleration>()},
+      {.key = "longest_stall_s", .unit = "s",
+       .description = "longest time in [0, T] the arm stood still (‖θ̇‖ ≤ 1e-3 rad/s) while its target moved (‖ṙ_d‖ ≥ 1e-3 m/s, "
+           "from consecutive rows): a solver stuck, not lagging (rows × Δt)",
+       .make = with_context<LongestStall>()},
+      {.key = "mean_rotation_error_rad", .unit = "rad",
+       .description = "mean over [0, T] of the angle between the flange's orientation and the desired one (pose task: the held "
+           "start orientation or the trajectory's orientation path R_d(t); position task: the start orientation, "
+           "not tracked)",
+       .make = with<MeanOverMain>(+[](const StepSample& s) { return s.err_rot; })},
+      {.key = "max_rotation_error_rad", .unit = "rad",
+       .description = "peak over [0, T] of that angle (see mean_rotation_error_rad)",
+       .make = with<MaxOverMain>(+[](const StepSample& s) { return s.err_rot; })},
+      {.key = "mean_error_reachable_m", .unit = "m",
+       .description = "Δr over the rows of [0, T] whose r_d is within the stretched reach R of the shoulder (see max_beyond_reach_m)",
+       .make = with_context<OverReach>(true, OverReach::mean_error)},
+      {.key = "mean_error_unreachable_m", .unit = "m",
+       .description = "Δr over the rows of [0, T] whose r_d is beyond the reach (null if none)",
+       .make = with_context<OverReach>(false, OverReach::mean_error)},
+      {.key = "max_error_unreachable_m", .unit = "m",
+       .description = "peak ‖r − r_d‖ over the rows of [0, T] whose r_d is beyond the reach",
+       .make = with_context<OverReach>(false, OverReach::max_error)},
+      {.key = "max_beyond_reach_m", .unit = "m",
+       .description = "max over [0, T] of d(r_d) − R where > 0 (d: the distance from r_d to the shoulder, joint 2's anchor, "
+           "on its arc about joint 1's axis; R: the largest shoulder-to-flange distance within the ranges of "
+           "joints 2..n); null if r_d never leaves the reach",
+       .make = with_context<OverReach>(false, OverReach::max_beyond)},
+      {.key = "time_unreachable_s", .unit = "s", .description = "time in [0, T] with r_d beyond the reach (rows × Δt)",
+       .make = with_context<OverReach>(false, OverReach::time)},
+      {.key = "peak_joint_speed_ratio_reachable", .unit = "",
+       .description = "peak_joint_speed_ratio over the rows of [0, T] whose r_d is within the reach (the singularity's own "
+           "effect, apart from the geometry's beyond it)",
+       .make = with_context<OverReach>(true, OverReach::speed_ratio)},
+      {.key = "peak_joint_speed_ratio_unreachable", .unit = "",
+       .description = "peak_joint_speed_ratio over the rows of [0, T] whose r_d is beyond the reach (null if none)",
+       .make = with_context<OverReach>(false, OverReach::speed_ratio)},
+      {.key = "solve_time_ns_mean", .unit = "ns",
+       .description = "mean wall-clock time of a solve (steady_clock around the call)", .machine_dependent = true,
+       .column = "solve[ns]", .column_format = "%10.0f", .make = with_context<SolveTime>(false)},
+      {.key = "solve_time_ns_p99", .unit = "ns", .description = "99th percentile of the solve times",
+       .machine_dependent = true, .column = "p99[ns]", .column_format = "%10.0f", .make = with_context<SolveTime>(true)},
+      {.key = "completed_s", .unit = "s", .description = "t of the last row + Δt (= T unless the run diverged)",
+       .make = [](const MetricContext& c) {
          struct Last final : MetricAccumulator {
            double dt, t = NAN;
            explicit Last(double d) : dt(d) {}
@@ -470,35 +488,40 @@ std::vector<MetricEntry> make_table() {
          };
          return std::make_unique<Last>(c.dt);
        }},
-      {"diverged_at_s", "s",
-       "t where the run ended as diverged: the step whose solve failed, or the time of the simulated state that "
-       "left the limits (null if it did not diverge; diverged_reason says why)",
-       K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::at_s)},
-      {"diverged_joint", "", "the joint (1..n) whose value ended the run as diverged (null if none, or no one joint)",
-       K::count, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::joint_index)},
-      {"diverged_value", "rad, rad/s or rad/s^2",
-       "the value that ended the run as diverged: θᵢ (rad) of a simulated joint beyond its limit, the solver's "
-       "output θ̇ᵢ (rad/s; θ̈ᵢ in rad/s^2 at the acceleration level) or the integrated θ̇ᵢ (rad/s); for a run "
-       "that ran away, the error ‖r − r_d‖ (m) or |θ̇ᵢ|/θ̇maxᵢ; null if not finite",
-       K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::crossed_value)},
-      {"diverged_limit", "rad, rad/s or rad/s^2",
-       "the bound diverged_value crossed: the joint's position limit (rad; diverged beyond it by more than 0.05 "
-       "rad), or ±1e6 for a solver output or an integrated θ̇; for a wrong-sized output, n; runaway (checked "
-       "on every row): max(0.5 m, 2 × the error at the first row) for the error after the approach, 10000 "
-       "for |θ̇ᵢ|/θ̇maxᵢ",
-       K::real, false, G::none, "", 1, "", with<DivergenceField>(DivergenceField::crossed_limit)},
+      {.key = "diverged_at_s", .unit = "s",
+       .description = "t where the run ended as diverged: the step whose solve failed, or the time of the simulated state that "
+           "left the limits (null if it did not diverge; diverged_reason says why)",
+       .make = with<DivergenceField>(DivergenceField::at_s)},
+      {.key = "diverged_joint", .unit = "",
+       .description = "the joint (1..n) whose value ended the run as diverged (null if none, or no one joint)",
+       .kind = K::count, .make = with<DivergenceField>(DivergenceField::joint_index)},
+      {.key = "diverged_value", .unit = "rad, rad/s or rad/s^2",
+       .description = "the value that ended the run as diverged: θᵢ (rad) of a simulated joint beyond its limit, the solver's "
+           "output θ̇ᵢ (rad/s; θ̈ᵢ in rad/s^2 at the acceleration level) or the integrated θ̇ᵢ (rad/s); for a run "
+           "that ran away, the error ‖r − r_d‖ (m) or |θ̇ᵢ|/θ̇maxᵢ; null if not finite",
+       .make = with<DivergenceField>(DivergenceField::crossed_value)},
+      {.key = "diverged_limit", .unit = "rad, rad/s or rad/s^2",
+       .description = "the bound diverged_value crossed: the joint's position limit (rad; diverged beyond it by more than 0.05 "
+           "rad), or ±1e6 for a solver output or an integrated θ̇; for a wrong-sized output, n; runaway (checked "
+           "on every row): max(0.5 m, 2 × the error at the first row) for the error after the approach, 10000 "
+           "for |θ̇ᵢ|/θ̇maxᵢ",
+       .make = with<DivergenceField>(DivergenceField::crossed_limit)},
   };
   for (int i = 0; i < kStatusCount; ++i) t.push_back(time_in(static_cast<Status>(i)));
-  const std::pair<const char*, const char*> servo[] = {
-      {"servo_max_joint_error_rad", "dynamic mode: max over steps and joints of |θ − θ_cmd| one control period after the command"},
-      {"servo_max_flange_error_m", "dynamic mode: max over steps of ‖FK(θ) − FK(θ_cmd)‖"},
-      {"servo_max_flange_error_t", "dynamic mode: t of the step where servo_max_flange_error_m happened"},
-      {"servo_mean_flange_error_m", "dynamic mode: mean over steps of ‖FK(θ) − FK(θ_cmd)‖"},
-      {"servo_max_force_ratio", "dynamic mode: max |servo force| / its force limit (1 = saturated)"}};
-  const char* units[] = {"rad", "m", "s", "m", ""};
-  for (int i = 0; i < 5; ++i)
-    t.push_back({servo[i].first, units[i], servo[i].second, K::real, false, G::none, "", 1, "",
-                 with<ServoStat>(static_cast<ServoStat::What>(i))});
+  struct ServoDef {
+    const char* key;
+    const char* unit;
+    const char* description;
+    ServoStat::What what;
+  };
+  const ServoDef servo[] = {
+      {"servo_max_joint_error_rad", "rad", "dynamic mode: max over steps and joints of |θ − θ_cmd| one control period after the command", ServoStat::max_joint},
+      {"servo_max_flange_error_m", "m", "dynamic mode: max over steps of ‖FK(θ) − FK(θ_cmd)‖", ServoStat::max_flange},
+      {"servo_max_flange_error_t", "s", "dynamic mode: t of the step where servo_max_flange_error_m happened", ServoStat::max_flange_t},
+      {"servo_mean_flange_error_m", "m", "dynamic mode: mean over steps of ‖FK(θ) − FK(θ_cmd)‖", ServoStat::mean_flange},
+      {"servo_max_force_ratio", "", "dynamic mode: max |servo force| / its force limit (1 = saturated)", ServoStat::max_force}};
+  for (const ServoDef& d : servo)
+    t.push_back({.key = d.key, .unit = d.unit, .description = d.description, .make = with<ServoStat>(d.what)});
   add_pose_reaching_metrics(t);
   return t;
 }

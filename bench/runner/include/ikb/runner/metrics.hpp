@@ -119,9 +119,10 @@ struct MetricEntry {
   bool machine_dependent = false;  // wall-clock: not in sweep.csv (sweep_timing.csv instead)
   MetricGate gate = MetricGate::none;
   // Column of the printed comparison table: header ("" = not printed), scale, printf format.
-  std::string column;
+  // ({}: the table leaves them out, without -Wmissing-field-initializers, for a metric not printed)
+  std::string column{};
   double column_scale = 1;
-  std::string column_format;
+  std::string column_format{};
   std::function<std::unique_ptr<MetricAccumulator>(const MetricContext&)> make;
   MetricScope scope = MetricScope::tracking;
 };
