@@ -7,7 +7,10 @@
 #    is faster) and, with enough repetitions in both files, the Mann-Whitney U test's p-value
 #    (the "U Test, Repetitions" rows: significant when p < alpha, 0.05 by default).
 # 2. scripts/bench_table.py on A, then on B: each solver's ns per step and its ratio to kdl-wdls
-#    measured in the same run (ratios drift much less than absolute times on a shared machine).
+#    measured in the same run (ratios drift much less than absolute times on a shared machine);
+#    left out for a file without BM_SolverStep/* benchmarks.
+# scripts/bench_old.sh REV builds an older revision's ikb_micro and compares it here with the
+# current one.
 # The U test needs the individual repetitions in the JSON: record with
 #   bash scripts/bench.sh --benchmark_repetitions=10 --benchmark_report_aggregates_only=false \
 #     --benchmark_display_aggregates_only=true
@@ -37,9 +40,10 @@ color=()
 [[ -t 1 ]] || color=(--no-color)
 echo "== compare.py benchmarks $a $b  (change = B vs A; negative is faster)"
 /usr/bin/python3 "$compare" "${color[@]}" "$@" benchmarks "$a" "$b"
-echo
-echo "== A: $a"
-/usr/bin/python3 "$here/bench_table.py" "$a"
-echo
-echo "== B: $b"
-/usr/bin/python3 "$here/bench_table.py" "$b"
+# the solver tables, when the files hold solver steps (not e.g. a --benchmark_filter=BM_QpSet/ run)
+for f in "$a" "$b"; do
+  grep -q '"name": "BM_SolverStep/' "$f" || continue
+  echo
+  echo "== $([[ $f == "$a" ]] && echo A || echo B): $f"
+  /usr/bin/python3 "$here/bench_table.py" "$f"
+done

@@ -10,7 +10,7 @@ if(NOT IKB_BUILD_BENCHMARKS)
   return()
 endif()
 find_package(benchmark REQUIRED)
-add_executable(ikb_micro micro_main.cpp case_bench.cpp qp_sets.cpp qp_bench.cpp qp_exact_reference.cpp)
+add_executable(ikb_micro micro_main.cpp case_bench.cpp qp_sets.cpp qp_bench.cpp)
 # qp_bench.cpp reuses the tests' problems (tests/test_problems.hpp) and the contract's KKT residual
 target_include_directories(ikb_micro PRIVATE ${IKB_SOURCE_DIR}/tests)
 target_link_libraries(ikb_micro PRIVATE ikb::contract ikb::micro_recorder ikb::kdl_peers ikb::runner

@@ -47,14 +47,14 @@ struct Share {
   double active = 0, infeasible = 0;
 };
 
-// Shares of steps with an active bound at the solution and of infeasible steps (the reference
-// solver, warm-started along the sequence as in the control loop).
+// Shares of steps with an active bound at the solution and of infeasible steps (qp-exact,
+// warm-started along the sequence as in the control loop).
 Share shares(const std::vector<Problem>& ps) {
-  auto solver = make_qp_exact_reference();
+  QpExact solver;
   JointVec x;
   int active = 0, infeasible = 0;
   for (const Problem& p : ps) {
-    infeasible += solver->solve(p, x).status == Status::infeasible;
+    infeasible += solver.solve(p, x).status == Status::infeasible;
     const double tol = 1e-12 * (1.0 + p.upper.cwiseAbs().maxCoeff());
     active += ((x - p.lower).array() <= tol).any() || ((p.upper - x).array() <= tol).any();
   }

@@ -10,8 +10,9 @@
 //                                     the warm start is unrelated to the problem
 //   infeasible                        paper steps with ξ± scaled until ṙ cannot be met inside
 //                                     them (every problem of the set is infeasible)
-// Deterministic: the recording, the bisection (on qp-exact-reference, which does not change) and
-// the shuffle (seed kShuffleSeed) give the same sets on every run.
+// Deterministic: the recording, the bisection and the shuffle (seed kShuffleSeed) give the same
+// sets on every run. The bisection counts active bounds at qp-exact's solutions: the QP is strictly
+// convex, its solution unique, so the share is the problems', not this revision's solver's.
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,10 +30,6 @@ struct QpSet {
 
 // The ten sets above; `steps` problems each.
 std::vector<QpSet> build_qp_sets(const std::string& source_dir, int steps = 2000);
-
-// qp-exact as it was before issue 14 (qp_exact_reference.cpp, the one allowed copy), for
-// side-by-side timing and for building the sets.
-std::unique_ptr<Solver> make_qp_exact_reference(const QpExactParams& params = {});
 
 // BM_QpSet/<set> (qp_bench.cpp).
 void register_qp_set_benchmarks(const std::string& source_dir);
