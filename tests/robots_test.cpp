@@ -1,6 +1,7 @@
 // The same checks over every robot model directory models/<robot>/ (issue 9): the URDF (source of
-// truth, read with urdfdom and kdl_parser/KDL), the MuJoCo scene (mj_loadXML, mj_kinematics; not
-// RobotModel, which is 7-joint only today) and the robot's published figures, written here:
+// truth, read with urdfdom and kdl_parser/KDL), the MuJoCo scene (read with MuJoCo's own
+// mj_loadXML and mj_kinematics, not through RobotModel) and the robot's published figures, written
+// here:
 //   * the scene's shape: joints joint_1..n (hinge, limited), site `ee` on link_n, floor, light,
 //     camera `overview`, one position servo per joint, numerics velocity_limit/effort_limit;
 //   * MuJoCo `ee` vs KDL FK of the chain base_link -> flange vs the manufacturer's DH table, at

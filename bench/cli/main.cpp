@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
 
   RenderCliOptions render;
   auto* render_cmd = app.add_subcommand(
-      "render", "Run a scenario's first figure-eight period (pi/k s) with one solver and render it "
+      "render", "Run one period of a scenario's trajectory with one solver and render it "
                 "off-screen (OSMesa): DIR/frames/frame_00000.png..., DIR/still.png and DIR/<solver>.mp4");
   render_cmd->add_option("scenario", render.scenario, "Scenario YAML file (e.g. scenarios/figure8.yaml)")
       ->required();

@@ -1,6 +1,6 @@
 // The trajectory catalog: every type's entry, in the order of the list below. Adding a type =
-// its file in src/ (the class and `const TrajectoryEntry& NAME_entry()`) + one X(NAME) line here
-// (+ the file in CMakeLists.txt).
+// its file in src/ (the class and `const TrajectoryEntry& NAME_entry()`) + one X(NAME) line here;
+// CMakeLists.txt needs nothing (it compiles every src/*.cpp).
 #include <algorithm>
 #include <array>
 

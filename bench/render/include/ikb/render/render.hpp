@@ -89,7 +89,8 @@ void validate(const RenderOptions& options);
 // Absolute path of `ffmpeg` on PATH, or empty.
 std::string find_ffmpeg();
 
-// Renders the first figure-eight period of `run` (rows with t ≥ 0 up to min(T, π/k)) into DIR:
+// Renders the first period of `run`'s trajectory (rows with t ≥ 0 up to min(T, its period()), π/k
+// for the figure-eight) into DIR:
 // DIR/frames/frame_00000.png…, DIR/still.png, and DIR/<solver>.mp4 unless options.video is off.
 // Everything is written into a temporary folder beside DIR and renamed into place at the end,
 // replacing DIR whole (ikb/runner/publish.hpp); on failure the temporary folder is removed and
