@@ -108,7 +108,7 @@ void write_queries_csv(const fs::path& file, const std::vector<QueryRow>& querie
   for (const QueryRow& r : queries) {
     out += std::to_string(r.index) + (r.solved ? ",1" : ",0") + (r.claimed ? ",1," : ",0,");
     append(out, r.time_s);
-    out += "," + std::to_string(r.iterations) + "," + std::to_string(r.restarts) + ",";
+    out.append(",").append(std::to_string(r.iterations)).append(",").append(std::to_string(r.restarts)).append(",");
     append(out, r.position_error);
     out += ',';
     append(out, r.orientation_error);

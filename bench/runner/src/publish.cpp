@@ -114,8 +114,14 @@ std::string random_hex() {
   return buf;
 }
 
+// "." + the target's name + tail, built by appending: GCC 12 at -O3 in C++20 reports a false
+// -Wrestrict overlap for `"literal" + std::string` (the overload that inserts into the temporary).
+std::string hidden_name(const fs::path& target, const std::string& tail) {
+  return std::string(".").append(target.filename().string()).append(tail);
+}
+
 std::string sibling(const fs::path& target, const char* kind) {
-  return "." + target.filename().string() + "." + kind + temp_suffix();
+  return hidden_name(target, std::string(".").append(kind).append(temp_suffix()));
 }
 
 [[noreturn]] void refuse(const fs::path& target, const std::string& what) {
@@ -157,7 +163,9 @@ void claim_output_folder(const fs::path& dir, const std::string& kind) {
   write_file_atomic(t / kOutputMarker, "written by ikbench " + kind + "; kept and updated by the next one\n");
 }
 
-std::string temp_suffix() { return "-" + std::to_string(::getpid()) + "-" + random_hex(); }
+std::string temp_suffix() {
+  return std::string("-").append(std::to_string(::getpid())).append("-").append(random_hex());
+}
 
 bool pid_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
@@ -176,7 +184,7 @@ fs::path output_target(const fs::path& target) {
 }
 
 OutputLock::OutputLock(const fs::path& t) {
-  path_ = t.parent_path() / ("." + t.filename().string() + ".lock");
+  path_ = t.parent_path() / hidden_name(t, ".lock");
   for (int attempt = 0; attempt < 10 && fd_ < 0; ++attempt) {
     const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd < 0) refuse(t, "cannot create output folder: cannot create " + path_.string() + ": " + std::strerror(errno));
@@ -252,7 +260,7 @@ PublishedDir::PublishedDir(const fs::path& target, const std::string& what) {
 
 void PublishedDir::clean_leftovers() const {
   const fs::path parent = target_.parent_path();
-  const std::string prefix = "." + target_.filename().string() + ".";
+  const std::string prefix = hidden_name(target_, ".");
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(parent, ec)) {
     const std::string n = e.path().filename().string();

@@ -70,7 +70,7 @@ SweepReport merge_sweeps(const std::vector<fs::path>& inputs, const fs::path& ou
     if (where.empty() && n_missing++ < 10) missing += (n_missing > 1 ? ", " : " ") + id + " (" + p->values + ")";
     if (where.size() > 1 && n_dup++ < 10) {
       duplicated += (n_dup > 1 ? ", " : " ") + id + " (" + p->values + ") in";
-      for (const auto* x : where) duplicated += " " + x->dir.string();
+      for (const auto* x : where) duplicated.append(" ").append(x->dir.string());
     }
     if (where.size() == 1) {
       records.emplace(id, where.front()->cases.at(id));

@@ -24,7 +24,9 @@ std::string posture_yaml(const JointVec& q) {
 void check_robot_fragment(const std::string& robot_fragment, const fs::path& dir) {
   const fs::path t = output_target(dir);
   fs::create_directories(t.parent_path());
-  const ScratchDir probe(t.parent_path() / ("." + t.filename().string() + ".tmp" + temp_suffix()));
+  // appended, not "." + name + ...: GCC 12's false -Wrestrict (see publish.cpp's hidden_name)
+  const ScratchDir probe(t.parent_path() /
+                         std::string(".").append(t.filename().string()).append(".tmp").append(temp_suffix()));
   fs::create_directories(probe.path() / "scenarios");
   write_file_atomic(probe.path() / "scenarios" / "robot.yaml", robot_fragment);
   const Scenario robot = load_scenario((probe.path() / "scenarios" / "robot.yaml").string());
