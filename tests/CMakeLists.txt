@@ -27,7 +27,8 @@ add_executable(ikb_tests
   pose_reaching_test.cpp
   singular_paths_test.cpp
   arm_reach_test.cpp
-  placement_test.cpp)
+  placement_test.cpp
+  byte_codec_test.cpp)
 target_include_directories(ikb_tests SYSTEM PRIVATE
   ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ikb_tests PRIVATE ikb::place ikb::contract ikb::micro_recorder ikb::runner ikb::trajectories ikb::render ikb::kdl_peers ikb::sim ikb::solvers mujoco::mujoco

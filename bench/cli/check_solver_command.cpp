@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
-#include <cstring>
 #include <cstdio>
 
 #include "data_dir.hpp"
 #include "ikb/contract/contract.hpp"
 #include "ikb/contract/position_contract.hpp"
 #include "ikb/core/error.hpp"
+#include "ikb/runner/byte_codec.hpp"
 #include "ikb/runner/isolation.hpp"
 #include "ikb/runner/plugins.hpp"
 #include "ikb/runner/registry.hpp"
@@ -20,37 +19,23 @@ namespace ikb::cli {
 
 namespace {
 
-// The rows of a part, as bytes from its worker: per row four length-prefixed texts and the outcome.
+// The rows of a part, as bytes from its worker: per row the outcome and three texts.
 std::string encode_checks(const std::vector<contract::Check>& checks) {
-  std::string out;
-  auto text = [&](const std::string& t) {
-    const std::uint32_t n = static_cast<std::uint32_t>(t.size());
-    out.append(reinterpret_cast<const char*>(&n), sizeof n);
-    out += t;
-  };
+  ByteWriter w;
   for (const auto& c : checks) {
-    out += static_cast<char>(c.outcome);
-    text(c.name), text(c.figure), text(c.threshold);
+    w.value(c.outcome);
+    w.text(c.name), w.text(c.figure), w.text(c.threshold);
   }
-  return out;
+  return w.take();
 }
 
 std::vector<contract::Check> decode_checks(const std::string& bytes) {
   std::vector<contract::Check> out;
-  std::size_t at = 0;
-  auto text = [&](std::string& t) {
-    std::uint32_t n = 0;
-    if (at + sizeof n > bytes.size()) throw InputError("check-solver: a part's result is cut short (internal)");
-    std::memcpy(&n, bytes.data() + at, sizeof n);
-    at += sizeof n;
-    if (n > bytes.size() - at) throw InputError("check-solver: a part's result is cut short (internal)");
-    t = bytes.substr(at, n);
-    at += n;
-  };
-  while (at < bytes.size()) {
+  ByteReader r(bytes, "check-solver: a part's result");
+  while (!r.done()) {
     contract::Check c;
-    c.outcome = static_cast<contract::Outcome>(bytes[at++]);
-    text(c.name), text(c.figure), text(c.threshold);
+    c.outcome = r.value<contract::Outcome>();
+    c.name = r.text(), c.figure = r.text(), c.threshold = r.text();
     out.push_back(std::move(c));
   }
   return out;

@@ -1,6 +1,7 @@
 # ikb::runner — scenarios (YAML), the solver registry, the step builder, the control loops, the
 # metrics table, output files, sweeps, tables.
 add_library(ikb_runner
+  src/byte_codec.cpp
   src/case_id.cpp
   src/case_record.cpp
   src/isolation.cpp

@@ -24,6 +24,7 @@
 
 #include "ikb/core/error.hpp"
 #include "ikb/core/case_probe.hpp"
+#include "ikb/runner/byte_codec.hpp"
 
 namespace ikb {
 namespace {
@@ -142,55 +143,24 @@ std::string death(int status, const CaseProbe& p) {
   return "worker ended" + where(p);
 }
 
-void put(std::string& out, const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
-void put_text(std::string& out, const std::string& v) {
-  const std::uint64_t n = v.size();
-  put(out, &n, sizeof n);
-  out += v;
-}
-
-struct Reader {
-  const std::string& bytes;
-  std::size_t at = 0;
-  void get(void* p, std::size_t n) {
-    if (at + n > bytes.size()) throw InputError("a case worker's summary is cut short (internal)");
-    std::memcpy(p, bytes.data() + at, n);
-    at += n;
-  }
-  std::string text() {
-    std::uint64_t n = 0;
-    get(&n, sizeof n);
-    if (n > bytes.size() - at) throw InputError("a case worker's summary is cut short (internal)");
-    std::string v = bytes.substr(at, n);
-    at += n;
-    return v;
-  }
-};
-
 }  // namespace
 
 std::string encode_summary(const Summary& s) {
-  std::string out;
-  for (const std::string* t : {&s.solver, &s.scenario, &s.trajectory, &s.status, &s.diverged_reason}) put_text(out, *t);
-  for (const double v : {s.k, s.period_s, s.dt, s.duration}) put(out, &v, sizeof v);
-  put(out, s.status_counts.data(), sizeof(long long) * s.status_counts.size());
-  const std::uint64_t n = s.values.size();
-  put(out, &n, sizeof n);
-  put(out, s.values.data(), sizeof(double) * s.values.size());
-  return out;
+  ByteWriter w;
+  for (const std::string* t : {&s.solver, &s.scenario, &s.trajectory, &s.status, &s.diverged_reason}) w.text(*t);
+  for (const double v : {s.k, s.period_s, s.dt, s.duration}) w.value(v);
+  w.value(s.status_counts);
+  w.values(std::span<const double>(s.values));
+  return w.take();
 }
 
 Summary decode_summary(const std::string& bytes) {
   Summary s;
-  Reader r{bytes};
+  ByteReader r(bytes, "a case worker's summary");
   for (std::string* t : {&s.solver, &s.scenario, &s.trajectory, &s.status, &s.diverged_reason}) *t = r.text();
-  for (double* v : {&s.k, &s.period_s, &s.dt, &s.duration}) r.get(v, sizeof *v);
-  r.get(s.status_counts.data(), sizeof(long long) * s.status_counts.size());
-  std::uint64_t n = 0;
-  r.get(&n, sizeof n);
-  if (n > bytes.size() / sizeof(double)) throw InputError("a case worker's summary is cut short (internal)");
-  s.values.resize(n);
-  r.get(s.values.data(), sizeof(double) * n);
+  for (double* v : {&s.k, &s.period_s, &s.dt, &s.duration}) *v = r.value<double>();
+  s.status_counts = r.value<decltype(s.status_counts)>();
+  s.values = r.values<double>();
   return s;
 }
 
