@@ -30,8 +30,8 @@ const TrajectoryEntry& probe_bob_entry() {
   static const TrajectoryEntry entry{
       .type = "probe_bob",
       .description = "seam test only: up and down along z as a cosine",
-      .params = {number_param("amplitude", 0.05, "m", "travel along z", 0.0, true),
-                 number_param("rate", 1.0, "rad/s", "ω", 0.0, true)},
+      .params = {number_param("amplitude", 0.05, "m", "travel along z", above(0)),
+                 number_param("rate", 1.0, "rad/s", "ω", above(0))},
       .make = [](const ParamSet& p) -> std::unique_ptr<Trajectory> { return std::make_unique<ProbeBob>(p); }};
   return entry;
 }
