@@ -36,6 +36,12 @@ std::string range_text(const ParamSpec& s) {
 
 }  // namespace
 
+std::string markdown_cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
 std::string number_text(double v) { return num(v); }
 
 std::string ParamSpec::allowed() const {

@@ -96,16 +96,6 @@ std::span<const ScenarioKey> scenario_keys() {
   return keys;
 }
 
-namespace {
-
-// A table cell: '|' would end it.
-std::string cell(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
-}  // namespace
 
 std::string scenario_docs() {
   std::string out =
@@ -136,8 +126,8 @@ std::string scenario_docs() {
       out += section.empty() ? std::string("## Top-level keys\n\n") : "## `" + section + ":`\n\n";
       out += "| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n";
     }
-    out += "| `" + k.key + "` | " + k.unit + " | " + cell(k.def.empty() ? "none" : k.def) + " | " + cell(k.allowed) +
-           " | " + cell(k.meaning) + " |\n";
+    out += "| `" + k.key + "` | " + k.unit + " | " + markdown_cell(k.def.empty() ? "none" : k.def) + " | " +
+           markdown_cell(k.allowed) + " | " + markdown_cell(k.meaning) + " |\n";
     // a blank line closes a table before the next heading
     const auto* next = &k + 1;
     const bool last = next == scenario_keys().data() + scenario_keys().size();

@@ -79,16 +79,6 @@ std::unique_ptr<Trajectory> make_trajectory(const TrajectoryEntry& entry, const 
   return place_trajectory(entry.make(params), params, own_center);
 }
 
-namespace {
-
-// A Markdown table cell: a '|' would end it.
-std::string table_cell(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
-}  // namespace
 
 std::string trajectory_docs() {
   std::string out =
@@ -106,7 +96,7 @@ std::string trajectory_docs() {
     for (const ParamSpec& s : params) {
       const std::string def = s.default_text();
       out += "| `" + s.key + "` | " + s.unit + " | " + (s.required ? "required" : def.empty() ? "none" : def) + " | " +
-             table_cell(s.allowed()) + " | " + table_cell(s.description) + " |\n";
+             markdown_cell(s.allowed()) + " | " + markdown_cell(s.description) + " |\n";
     }
   };
   for (const TrajectoryEntry* e : trajectory_catalog()) {

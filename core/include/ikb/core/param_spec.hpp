@@ -53,6 +53,9 @@ struct ParamSpec {
 // back to the same double ("0.5", "1e-07").
 std::string number_text(double v);
 
+// `text` as a cell of a Markdown table ('|' escaped), for the generated docs pages.
+std::string markdown_cell(const std::string& text);
+
 // The range of a number, an integer or each element of a vector, named rather than positional:
 // above(0) is (0, ∞), at_least(0) is [0, ∞), at_least(0).below(1) is [0, 1),
 // at_least(1).at_most(100) is [1, 100]; Range{} is unbounded.
