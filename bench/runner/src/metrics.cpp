@@ -81,19 +81,15 @@ class TimeInStatus final : public MetricAccumulator {
   long long n_ = 0;
 };
 
-// The distance of r_d from the shoulder's arc − R: how far the target lies beyond the arm's
-// reach (> 0: unreachable).
-double beyond_reach(const StepSample& s, const MetricContext& c) { return c.reach.beyond(*s.xd); }
-
 // Over the rows of [0, T] whose target is reachable (`inside`) or not: the mean or the max of
-// ‖r − r_d‖, the max of beyond_reach, or the time (rows × Δt). NaN (mean, max) without such rows.
+// ‖r − r_d‖, the max of StepSample::beyond, or the time (rows × Δt). NaN (mean, max) without such rows.
 class OverReach final : public MetricAccumulator {
  public:
   enum What { mean_error, max_error, max_beyond, time, speed_ratio };
   OverReach(bool inside, What w, const MetricContext& c) : inside_(inside), w_(w), c_(c) {}
   void add(const StepSample& s) override {
     if (!main_phase(s) || !c_.reach.valid()) return;
-    const double beyond = beyond_reach(s, c_);
+    const double beyond = s.beyond;  // the distance of r_d from the shoulder's arc − R
     if ((beyond <= 0) != inside_) return;
     ++n_;
     sum_ += s.err;
@@ -543,7 +539,7 @@ std::size_t metric_index(const std::string& key) {
   throw std::out_of_range("unknown metric '" + key + "'");
 }
 
-MetricSet::MetricSet(const MetricContext& context) {
+MetricSet::MetricSet(const MetricContext& context) : reach_(context.reach) {
   for (const auto& m : metric_table()) accumulators_.push_back(m.make(context));
 }
 

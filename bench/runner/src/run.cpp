@@ -26,7 +26,6 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
   detail::RunRecorder rec(sc, model, solver_name, n.total, trace);
 
   Problem p = builder.initial_problem();
-  const JointMat H_fixed = sc.H_diagonal.asDiagonal();
   const bool mass = sc.h_mode == HMode::mass, massless = !model.massless_links().empty();
   JointVec theta = sc.initial_posture, qdot = JointVec::Zero(model.dof()), out;
   JointVec next(model.dof()), realised(model.dof());  // θ of the next row, (next − θ)/Δt
@@ -57,7 +56,8 @@ RunResult run_kinematic(const Scenario& sc, const RobotModel& model, const std::
     // (a URDF without <inertial>)
     const double ke_true =
         massless ? NAN : mass && !accel ? 0.5 * realised.dot(p.H * realised) : data.kinetic_energy(realised);
-    const double ke = mass ? ke_true : 0.5 * realised.dot(H_fixed * realised);
+    // H diagonal: ½ Σ hᵢ θ̇ᵢ², no n × n product
+    const double ke = mass ? ke_true : 0.5 * realised.dot(sc.H_diagonal.cwiseProduct(realised));
     if (!rec.record(t, theta, realised, k.r, k.rd, ke, ke_true, k.rot_error, nullptr, &qdot)) break;  // ran away
     theta = next;
   }

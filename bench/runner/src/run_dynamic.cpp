@@ -43,7 +43,6 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
   const StepCounts& n = builder.counts();
   detail::RunRecorder rec(sc, model, solver_name, n.total, trace);
 
-  const JointMat H_fixed = sc.H_diagonal.asDiagonal();
   Problem p = builder.initial_problem();
   JointVec out, tau_g, noise = JointVec::Zero(nj), theta_seen;
   const JointVec zero = JointVec::Zero(nj);
@@ -92,7 +91,8 @@ RunResult run_dynamic(const Scenario& sc, const RobotModel& model, const std::st
     // is θ itself without noise
     if (dyn.noise_std > 0) kin.set_positions(theta);
     const double ke_true = kin.kinetic_energy(measured_v);
-    const double ke = sc.h_mode == HMode::mass ? ke_true : 0.5 * measured_v.dot(H_fixed * measured_v);
+    const double ke = sc.h_mode == HMode::mass ? ke_true  // else H diagonal: ½ Σ hᵢ θ̇ᵢ², no n × n product
+                                                : 0.5 * measured_v.dot(sc.H_diagonal.cwiseProduct(measured_v));
 
     theta_cmd += sc.dt * out;  // eq. 32, on the command
     if (!entry.takes_bounds)
