@@ -7,7 +7,7 @@
 # 0: none).
 # Not run here (they stay in the release ctest): simulation.* (ikb_simulation_tests: whole 60 s
 # simulations per suite, minutes each under ASan), bench.* (ikbench bench end to end: placement
-# and hundreds of cases, 5 min under ASan), report.* (the whole report and headless
+# and hundreds of cases, 5 min under ASan; slurm.bench_array too, 3 min), report.* (the whole report and headless
 # Chromium), docs.* (every command of the docs, as a user runs them), seams.* (its probe binary is a
 # release build), the perf and accuracy gates (Release only), and QpPdnn.FixedPoint* (thousands of
 # network steps: over 600 s under the sanitizers). Leaks inside libOSMesa are suppressed
@@ -22,6 +22,6 @@ cmake --build --preset asan -j "$(nproc)" --target ikbench ikb_tests ikb_fuzz_re
   ikb_plugin_broken ikb_plugin_wrong_version ikb_plugin_no_entry ikb_plugin_position ikb_plugin_faulty
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp"
-slow='^(simulation|report|perf|accuracy|bench|docs|seams)\.|^QpPdnn\.FixedPoint'
+slow='^(simulation|report|perf|accuracy|bench|docs|seams)\.|^slurm\.bench_array$|^QpPdnn\.FixedPoint'
 ctest --preset asan -j "$(nproc)" -E "$slow"
 [[ "$fuzz_seconds" == 0 ]] || bash scripts/fuzz.sh "$fuzz_seconds"
