@@ -228,6 +228,35 @@ TEST(Sweep, CaseIdsDependOnTheCaseNotOnHowTheGridIsWritten) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
 }
 
+// A grid key that is no scenario key, its values mappings, is one dimension whose values set
+// their keys together: the cases are its values × the other dimensions, each case with every
+// key of its value applied, and a key beside it (a plain dimension) still varies alone.
+TEST(Sweep, AJointDimensionSetsItsKeysTogether) {
+  const fs::path dir = temp_dir("joint");
+  const ikb::Sweep sw = ikb::load_sweep(
+      sweep_file(dir, "  start:\n    - {mu_p: 5, trajectory.k: 0.2}\n    - {mu_p: 7, tracking_gain: 3}\n"
+                      "  solver: [dls, pinv]\n").string());
+  ASSERT_EQ(sw.cases.size(), 4u);
+  EXPECT_EQ(sw.keys, (std::vector<std::string>{"start", "solver"}));
+  const ikb::Sweep plain = ikb::load_sweep(sweep_file(dir, "  solver: [dls]\n").string());
+  const ikb::Scenario& base = plain.cases[0].scenario;
+  for (int i : {0, 1}) {
+    const ikb::Scenario& a = sw.cases[i].scenario;  // mu_p 5 and k 0.2, the gain as the file's
+    EXPECT_EQ(a.mu_p, 5.0);
+    EXPECT_EQ(a.trajectory_params.number("k"), 0.2);
+    EXPECT_EQ(a.tracking_gain, base.tracking_gain);
+    const ikb::Scenario& b = sw.cases[2 + i].scenario;  // mu_p 7 and the gain 3, k as the file's
+    EXPECT_EQ(b.mu_p, 7.0);
+    EXPECT_EQ(b.tracking_gain, 3.0);
+    EXPECT_EQ(b.trajectory_params.number("k"), base.trajectory_params.number("k"));
+  }
+  EXPECT_EQ(sw.cases[0].values[0], "{mu_p: 5, trajectory.k: 0.2}");
+  EXPECT_EQ(sw.cases[1].solver, "pinv");
+  // the same case as a plain grid gives: the same id
+  const ikb::Sweep same = ikb::load_sweep(sweep_file(dir, "  mu_p: [5]\n  trajectory.k: [0.2]\n  solver: [dls]\n").string());
+  EXPECT_EQ(sw.cases[0].id, same.cases[0].id);
+}
+
 // `solver: [all]` is every solver of the catalog, in catalog order (with the position solvers
 // first for pose reaching); names beside it are kept once.
 TEST(Sweep, SolverAllIsTheCatalog) {

@@ -24,6 +24,7 @@
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/run_checks.hpp"
 #include "ikb/runner/sweep_dir.hpp"
+#include "ikb/runner/scenario_keys.hpp"
 #include "ikb/runner/metrics.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "yaml_fields.hpp"
@@ -90,12 +91,45 @@ class Progress {
 
 namespace {
 
-// The grid's dimensions: per swept key its values (as YAML text) and the node that named it (for
-// messages; null for the dimension the sweep adds itself).
+// The grid's dimensions: per swept key its values (as YAML text), the node that named it (for
+// messages; null for the dimension the sweep adds itself) and, for a joint dimension, per value
+// the scenario keys it sets together (else empty).
 struct GridDims {
   std::vector<std::vector<std::string>> values;
   std::vector<YAML::Node> key_nodes;
+  std::vector<std::vector<ScenarioOverrides>> joint;
 };
+
+// Whether `key`'s first part is a top-level scenario key (or `solver`).
+bool is_scenario_key(const std::string& key) {
+  const std::string top = key.substr(0, key.find('.'));
+  if (top == "solver") return true;
+  return std::any_of(scenario_keys().begin(), scenario_keys().end(), [&](const ScenarioKey& k) {
+    return std::string_view(k.key).substr(0, std::string_view(k.key).find('.')) == top;
+  });
+}
+
+// A joint dimension's values: each a mapping of scenario keys to values, set together in a case.
+std::vector<ScenarioOverrides> joint_values(const YAML::Node& list, const std::string& path, const std::string& key) {
+  std::vector<ScenarioOverrides> out;
+  for (const auto& item : list) {
+    const std::string at = where(path, item) + ": grid: " + key;
+    if (!item.IsMap() || item.size() == 0)
+      throw InputError(at + ": '" + key + "' is not a scenario key, so it is a joint dimension: every value must be "
+                       "a non-empty mapping of scenario keys set together, e.g. {initial_posture: [...], "
+                       "trajectory.from: [...]}");
+    ScenarioOverrides ov;
+    for (const auto& kv : item) {
+      if (!kv.first.IsScalar()) throw InputError(at + ": keys must be plain names");
+      const std::string k = kv.first.Scalar();
+      if (k == "solver" || k == "solvers")
+        throw InputError(at + ": " + k + ": the solver is its own dimension (grid key `solver`), not part of a joint one");
+      ov.emplace_back(k, yaml_text(kv.second));
+    }
+    out.push_back(std::move(ov));
+  }
+  return out;
+}
 
 GridDims read_grid(const YAML::Node& grid, const std::string& path, Sweep& sw) {
   GridDims g;
@@ -112,6 +146,9 @@ GridDims read_grid(const YAML::Node& grid, const std::string& path, Sweep& sw) {
       if (!item.IsDefined() || item.IsNull()) throw InputError(where(path, item) + ": grid: " + key + ": empty value");
       vs.push_back(yaml_text(item));
     }
+    // a key that is no scenario key, its first value a mapping: a joint dimension
+    const bool joint = !is_scenario_key(key) && kv.second[0].IsMap();
+    g.joint.push_back(joint ? joint_values(kv.second, path, key) : std::vector<ScenarioOverrides>{});
     sw.keys.push_back(key);
     g.values.push_back(std::move(vs));
     g.key_nodes.push_back(kv.first);
@@ -138,6 +175,7 @@ void solver_dimension(const std::string& path, Sweep& sw, GridDims& g, const YAM
     sw.keys.push_back("solver");
     g.values.push_back(base_scenario(path, sw, scenario_root, base).solvers);
     g.key_nodes.push_back(YAML::Node());
+    g.joint.emplace_back();
     return;
   }
   auto& names = g.values[static_cast<std::size_t>(solver_key - sw.keys.begin())];
@@ -149,11 +187,17 @@ void solver_dimension(const std::string& path, Sweep& sw, GridDims& g, const YAM
 // of its values.
 std::string grid_culprit(const std::string& path, const Sweep& sw, const GridDims& g, std::size_t c,
                          const SweepCase& sc, const std::string& what) {
+  auto mentions = [&](const std::string& field) {
+    return what.find(": " + field + ":") != std::string::npos || what.find(": " + field + "[") != std::string::npos;
+  };
   for (std::size_t d = 0; d < g.values.size(); ++d) {
     const std::string& k = sw.keys[d];
-    const std::string field = k == "solver" ? "solvers" : k;
-    if (what.find(": " + field + ":") != std::string::npos || what.find(": " + field + "[") != std::string::npos)
-      return where(path, g.key_nodes[d]) + ": grid: " + k + " = " + sc.values[d];
+    bool named = mentions(k == "solver" ? "solvers" : k);
+    if (!g.joint[d].empty()) {  // a joint dimension: by the keys of its value
+      const auto v = std::find(g.values[d].begin(), g.values[d].end(), sc.values[d]) - g.values[d].begin();
+      for (const auto& kv : g.joint[d][static_cast<std::size_t>(v)]) named = named || mentions(kv.first);
+    }
+    if (named) return where(path, g.key_nodes[d]) + ": grid: " + k + " = " + sc.values[d];
   }
   std::string culprit = path + ": case " + std::to_string(c) + " (";
   for (std::size_t d = 0; d < g.values.size(); ++d) culprit += (d ? ", " : "") + sw.keys[d] + " = " + sc.values[d];
@@ -178,7 +222,8 @@ void build_cases(const std::string& path, Sweep& sw, const GridDims& g, const YA
     ScenarioOverrides ov = base;
     for (std::size_t d = 0; d < g.values.size(); ++d) {
       sc.values.push_back(g.values[d][idx[d]]);
-      ov.emplace_back(sw.keys[d], g.values[d][idx[d]]);
+      if (g.joint[d].empty()) ov.emplace_back(sw.keys[d], g.values[d][idx[d]]);
+      else ov.insert(ov.end(), g.joint[d][idx[d]].begin(), g.joint[d][idx[d]].end());
     }
     try {
       sc.scenario = load_scenario_over(sw.scenario_file, scenario_root, ov);
