@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -88,6 +89,41 @@ TEST(Placement, TheStandardFigureEightFollowsTheShoulder) {
       worst = std::max(worst, (placed->position(t) - hand.trajectory->position(t)).norm());
     }
     EXPECT_LE(worst, tolerance);
+  }
+}
+
+// The wrist path of every start posture keeps its wrist joint inside the range: the exact solution
+// turns q_j from v + 0.5 through the alignment v to v − 0.5 and back, so both ends must be inside
+// (a path whose far side lies beyond a limit is not a singular path but a blocked one). Every
+// robot folder of models/, the site of its wrist scenario.
+TEST(Placement, TheWristPathOfEveryPostureStaysInsideTheWristJointsRange) {
+  for (const RobotFolder& f : robot_folders(IKB_SOURCE_DIR "/models")) {
+    SCOPED_TRACE(f.name);
+    const Scenario sc = load_scenario(std::string(IKB_SOURCE_DIR "/scenarios/") + f.name + "/wrist.yaml");
+    const auto model = shared_model(sc.model);
+    PlacedPath path = hand_path(sc);
+    path.name = "wrist";
+    path.family = PathFamily::wrist;
+    PlaceOptions options;
+    options.postures = 4;
+    options.attempts = 120;
+    place_detail::design_wrist(path, *model, model->site_id(sc.site), options);
+    ASSERT_FALSE(path.postures.empty());
+    ASSERT_EQ(path.posture_orientation.size(), path.postures.size());
+    const JointLimits& lim = model->limits();
+    const int n = model->dof();
+    for (std::size_t i = 0; i < path.postures.size(); ++i) {
+      const JointVec& q = path.postures[i];
+      int moved = -1;  // the wrist joint at v + 0.5 for an alignment value v
+      double v = 0;
+      for (int j = std::max(0, n - 3); j < n && moved < 0; ++j)
+        for (const double a : {0.0, std::numbers::pi, -std::numbers::pi})
+          if (std::abs(q(j) - (a + 0.5)) < 1e-12) moved = j, v = a;
+      ASSERT_GE(moved, 0) << "posture " << i << ": no wrist joint 0.5 rad from an alignment";
+      EXPECT_GE(v - 0.5, lim.lower(moved)) << "posture " << i << ", joint " << moved + 1;
+      EXPECT_LE(v + 0.5, lim.upper(moved)) << "posture " << i << ", joint " << moved + 1;
+      EXPECT_EQ(path.posture_orientation[i].values("angle").front(), -1.0);
+    }
   }
 }
 

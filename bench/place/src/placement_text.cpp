@@ -46,6 +46,8 @@ std::string keys_yaml(const std::vector<ParamSpec>& specs, const ParamSet& p, co
 
 }  // namespace
 
+std::string posture_yaml(const JointVec& q) { return list(q.data(), static_cast<std::size_t>(q.size())); }
+
 std::string trajectory_yaml(const PlacedPath& path, std::size_t posture) {
   const bool own = !path.posture_params.empty();
   const ParamSet& keys = own ? path.posture_params.at(posture) : path.params;
@@ -85,7 +87,7 @@ std::string placement_yaml(const Placement& p) {
     if (path.posture_params.empty()) out += "    trajectory: " + trajectory_yaml(path, 0) + "\n";
     out += "    initial_postures:   # rad\n";
     for (std::size_t i = 0; i < path.postures.size(); ++i) {
-      out += "      - " + list(path.postures[i].data(), static_cast<std::size_t>(path.postures[i].size())) + "\n";
+      out += "      - " + posture_yaml(path.postures[i]) + "\n";
       if (!path.posture_params.empty()) out += "        # trajectory: " + trajectory_yaml(path, i) + "\n";
     }
   }

@@ -161,9 +161,10 @@ void find_postures(PlacedPath& path, const RobotModel& model, int site, const Pl
 }
 
 // For each start posture at the held point: the wrist joint j (one of the last three) and the
-// value v (0 or ±π) at which the 6 × n Jacobian is nearest to singular; the posture is moved to
-// q_j = v ± 0.5 rad, the flange held where it then is, and the flange turned by ∓1 rad about
-// joint j's axis and back, so that the wrist passes through its alignment twice.
+// value v (0 or ±π, with v ± 0.5 rad inside its range) at which the 6 × n Jacobian is nearest to
+// singular; the posture is moved to q_j = v + 0.5 rad, the flange held where it then is, and the
+// flange turned by −1 rad about joint j's axis and back, so that the exact solution takes q_j
+// through v to v − 0.5 and back: the wrist passes through its alignment twice.
 void design_wrist(PlacedPath& path, const RobotModel& model, int site, const PlaceOptions& o) {
   find_postures(path, model, site, o);
   const JointLimits& lim = model.limits();
@@ -177,8 +178,8 @@ void design_wrist(PlacedPath& path, const RobotModel& model, int site, const Pla
     double value = 0;
     for (int j = std::max(0, n - 3); j < n; ++j)
       for (const double v : {0.0, std::numbers::pi, -std::numbers::pi}) {
-        // v inside the range with room for 0.5 rad on one side at least
-        if (v < lim.lower(j) || v > lim.upper(j) || (v - 0.5 < lim.lower(j) && v + 0.5 > lim.upper(j))) continue;
+        // the turn takes q_j from v + 0.5 through v to v − 0.5 and back: both inside the range
+        if (v - 0.5 < lim.lower(j) || v + 0.5 > lim.upper(j)) continue;
         JointVec t = q;
         t(j) = v;
         data.set_positions(t);
@@ -189,8 +190,8 @@ void design_wrist(PlacedPath& path, const RobotModel& model, int site, const Pla
         if (s < best) best = s, joint = j, value = v;
       }
     if (joint < 0) continue;
-    const double side = value + 0.5 <= lim.upper(joint) ? 0.5 : -0.5;
-    q(joint) = value + side;
+    constexpr double kSide = 0.5;  // rad on each side of the alignment
+    q(joint) = value + kSide;
     data.set_positions(q);
     data.site_jacobian(site, Jp, Jr);
     const Eigen::Vector3d p = data.site_position(site);
@@ -201,7 +202,7 @@ void design_wrist(PlacedPath& path, const RobotModel& model, int site, const Pla
     ParamSet turn(orientation_params());
     turn.set_values("axis", {axis.x(), axis.y(), axis.z()});
     turn.set_text("frame", "world");
-    turn.set_values("angle", {-2 * side});
+    turn.set_values("angle", {-2 * kSide});
     turn.set_values("period", {path.duration});
     kept.push_back(q);
     path.posture_params.push_back(keys);

@@ -16,12 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string posture_yaml(const JointVec& q) {
-  std::string out = "[";
-  for (int j = 0; j < q.size(); ++j) out += (j ? ", " : "") + number_text(q(j));
-  return out + "]";
-}
-
 }  // namespace
 
 void check_robot_fragment(const std::string& robot_fragment, const fs::path& dir, const std::string& source) {

@@ -97,6 +97,8 @@ std::string placement_yaml(const Placement& p);
 // One path's trajectory block for start posture i, as a YAML flow mapping (the wrist path has
 // one per posture, with its orientation block).
 std::string trajectory_yaml(const PlacedPath& path, std::size_t posture);
+// A start posture as a YAML flow list ("[0.1, -0.2, ...]", shortest round-trip numbers).
+std::string posture_yaml(const JointVec& q);
 // A short human summary (what `ikbench place` prints).
 std::string placement_summary(const Placement& p);
 
