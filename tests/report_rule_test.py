@@ -41,9 +41,10 @@ with tempfile.TemporaryDirectory() as d:
         with open(os.path.join(d, "out", s, "summary.json")) as f:
             rows[s] = json.load(f)
     stall = rows["fault-stall"]["longest_stall_s"]
-    # it stands still from t = 1 s to 8 s; the target turns round at t = 4 s (speed < 1 mm/s for a
-    # few ms there), so the longest stall while it moves is the way back, about 4 s
-    expect(3.9 <= stall <= 4.0, "longest_stall_s of fault-stall is its stall on the way back, ~4 s (%g)" % stall)
+    # it stands still from t = 1 s to 8 s; the target is beyond the reach from 3.06 to 4.94 s (a
+    # stall is counted only while it is reachable), so the longest stall is the way back from where
+    # the target re-enters the reach, about 3.06 s
+    expect(3.0 <= stall <= 3.1, "longest_stall_s of fault-stall is its stall on the way back, ~3.06 s (%g)" % stall)
     expect(rows["qp-exact"]["longest_stall_s"] < 0.1, "qp-exact does not stall on the LWR's reach")
     verdict = report_robots.robust_on("reach", rows, ["qp-exact", "fault-stall"])
     expect(any("stood still" in w for w in verdict["fault-stall"]), "the stalling solver fails the rule for its stall: %s"

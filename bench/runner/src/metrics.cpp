@@ -173,7 +173,8 @@ class PeakJointAcceleration final : public MetricAccumulator {
 };
 
 // The longest run of consecutive rows of [0, T] where the arm stands still while its target
-// moves: ‖θ̇‖ ≤ kStallSpeed and ‖r_d − r_d,prev‖/Δt ≥ kMovingTarget (a stall, not a lag).
+// moves within the reach: ‖θ̇‖ ≤ kStallSpeed, ‖r_d − r_d,prev‖/Δt ≥ kMovingTarget and r_d within
+// the stretched reach (a stall, not a lag; beyond the reach standing at its edge is the best there is).
 class LongestStall final : public MetricAccumulator {
  public:
   static constexpr double kStallSpeed = 1e-3;    // rad/s: "‖θ̇‖ ≈ 0"
@@ -181,7 +182,7 @@ class LongestStall final : public MetricAccumulator {
   explicit LongestStall(const MetricContext& c) : dt_(c.dt) {}
   void add(const StepSample& s) override {
     if (!main_phase(s)) return;
-    const bool moving = have_ && (*s.xd - previous_).norm() >= kMovingTarget * dt_;
+    const bool moving = have_ && (*s.xd - previous_).norm() >= kMovingTarget * dt_ && s.beyond <= 0;
     previous_ = *s.xd;
     have_ = true;
     run_ = moving && s.dq->norm() <= kStallSpeed ? run_ + 1 : 0;
@@ -436,7 +437,7 @@ std::vector<MetricEntry> make_table() {
        .make = with_context<PeakJointAcceleration>()},
       {.key = "longest_stall_s", .unit = "s",
        .description = "longest time in [0, T] the arm stood still (‖θ̇‖ ≤ 1e-3 rad/s) while its target moved (‖ṙ_d‖ ≥ 1e-3 m/s, "
-           "from consecutive rows): a solver stuck, not lagging (rows × Δt)",
+           "from consecutive rows) within the stretched reach: a solver stuck, not lagging (rows × Δt)",
        .make = with_context<LongestStall>()},
       {.key = "mean_rotation_error_rad", .unit = "rad",
        .description = "mean over [0, T] of the angle between the flange's orientation and the desired one (pose task: the held "
