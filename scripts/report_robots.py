@@ -2,7 +2,8 @@
 figure-eight of scenarios/<robot>/figure8.yaml) and "Robust to singularities?" (scenarios/<robot>/
 reach.yaml: 5 cm beyond the stretched reach and back; wrist.yaml: through the wrist alignment), from
 the sweeps `ikbench report` wrote to DATA/robot_<robot>/, DATA/solvers/ (the LWR),
-DATA/reach_<robot>/ and DATA/wrist_<robot>/, and the traces in DATA/<path>/<robot>/<solver>/; and
+DATA/<path>_<robot>/, the same paths from seeded start postures in DATA/<path>_postures_<robot>/, and
+the traces in DATA/<path>/<robot>/<solver>/; and
 "Pose reaching" (scenarios/<robot>/pose_reaching.yaml, 1000 queries) from DATA/pose_reaching_<robot>/
 beside TRAC-IK's published figures."""
 import csv
@@ -37,7 +38,8 @@ RULE_REASONS = [
      "passes (the exact solvers track the wrist path to 0.005-0.09 mm); a solver far above both is lagging or "
      "lost, and calm joints then prove nothing" % (TRACK_FACTOR, 1e3 * TRACK_FLOOR_M)),
     ("no stall longer than %g s" % STALL_MAX_S,
-     "standing still (‖θ̇‖ ≤ 1e-3 rad/s) while the target moves is being stuck, not lagging; the paths last 8 s, "
+     "standing still (‖θ̇‖ ≤ 1e-3 rad/s) while the target moves within the reach is being stuck, not lagging "
+     "(beyond the reach standing at its edge is the best there is); the paths last 8 s, "
      "and %g s is longer than any turn-around of the paths" % STALL_MAX_S),
     ("peak |θ̇ᵢ|/θ̇maxᵢ ≤ %g × pinv's (reach: while the target is reachable), where pinv exceeds a velocity limit"
      % ROBUST_FACTOR,
@@ -77,14 +79,15 @@ def robust_on(path, rows, candidates=None):
     """The rule on one robot and path. rows: {solver: {metric: value}} of every solver there.
     Returns {solver: [failed clause, ...]} for the candidates (CANDIDATES by default; empty list:
     robust)."""
+    speed, tracked = _judged(path)
+
     def track(m):
-        return m["mean_error_reachable_m"] if path == "reach" else m["mean_error_m"]
+        return m[tracked]
 
     def least(key):  # the best of the solvers that stay within their bounds
         vals = [key(m) for m in rows.values() if _in_bounds(m) and math.isfinite(key(m))]
         return min(vals) if vals else float("nan")
     best, best_rot = least(track), least(lambda m: m.get("mean_rotation_error_rad", float("nan")))
-    speed = "peak_joint_speed_ratio_reachable" if path == "reach" else "peak_joint_speed_ratio"
     ref = rows.get(REF, {}).get(speed, float("nan"))
     out = {}
     for c in candidates or CANDIDATES:
@@ -111,8 +114,7 @@ def robust_on(path, rows, candidates=None):
 
 def speed_tested(path, rows):
     """Whether pinv exceeds a velocity limit there (the speed clause is judged only then)."""
-    speed = "peak_joint_speed_ratio_reachable" if path == "reach" else "peak_joint_speed_ratio"
-    return rows.get(REF, {}).get(speed, 0) > 1
+    return rows.get(REF, {}).get(_judged(path)[0], 0) > 1
 
 
 def _rows(sweep, timing, solver_filter=None):
@@ -129,7 +131,7 @@ def _rows(sweep, timing, solver_filter=None):
 
 
 def _trace(path):
-    """(t, θ̇ rows, r_d rows) of a trace.csv."""
+    """(t, θ̇ rows, r_d rows, θ rows) of a trace.csv."""
     import numpy as np
     if not os.path.isfile(path):
         raise InputError("%s: missing (ikbench report writes it)" % path)
@@ -137,10 +139,28 @@ def _trace(path):
         header = f.readline().strip().split(",")
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     dq = [i for i, h in enumerate(header) if h.startswith("dq")]
+    q = [i for i, h in enumerate(header) if h.startswith("q")]
     if not dq or data.shape[1] != len(header) or "xd" not in header:
         raise InputError("%s: no dq or xd columns, or ragged rows" % path)
     xd = header.index("xd")
-    return data[:, 0], data[:, dq], data[:, xd:xd + 3]
+    return data[:, 0], data[:, dq], data[:, xd:xd + 3], data[:, q]
+
+
+def _longest_stall(t, dq, xd, reach, np):
+    """(rows, first row) of the longest stall, by the rule of the runner's longest_stall_s: rows of
+    t ≥ 0 with ‖θ̇‖ ≤ 1e-3 rad/s while r_d moved ≥ 1e-3 m/s since the row before and is within the
+    reach."""
+    dt = t[1] - t[0]
+    moved = np.r_[False, np.linalg.norm(np.diff(xd, axis=0), axis=1) >= 1e-3 * dt]
+    still = (np.linalg.norm(dq, axis=1) <= 1e-3) & (t >= 0) & moved & (beyond_reach(xd, reach, np) <= 0)
+    best, start = (0, 0), None
+    for i, s_ in enumerate(list(still) + [False]):
+        if s_ and start is None:
+            start = i
+        elif not s_ and start is not None:
+            best = max(best, (i - start, start))
+            start = None
+    return best
 
 
 def beyond_reach(xd, reach, np):
@@ -177,8 +197,9 @@ def _robot_sections(D, out, Sweep, load_timing, save, plt, np, H, P, IMG, TAB):
     fig_rows = _every_robot(D, Sweep, load_timing, H, P, TAB)
     _robots_figure(D, fig_rows, save, plt, np, IMG)
     metrics = _singular_paths(D, Sweep, load_timing, H, P, TAB)
-    _verdicts(metrics, P, TAB)
-    _posture_variation(D, Sweep, P, TAB, np)
+    postures = _postures(D, Sweep, metrics)
+    _verdicts(postures, P, TAB)
+    _posture_variation(postures, P, TAB, np)
     _stalls(D, metrics, P, np)
     _speed_figure(D, "reach", "fig16_reach_speed", "out to 5 cm beyond the reach and back", save, plt, np, IMG)
     _speed_figure(D, "wrist", "fig17_wrist_speed", "through the wrist alignment and back", save, plt, np, IMG)
@@ -287,71 +308,106 @@ def _singular_paths(D, Sweep, load_timing, H, P, TAB):
     return metrics
 
 
-def _verdicts(metrics, P, TAB):
-    """The rule (RULE_REASONS) and its verdict per path and candidate over every robot."""
-    P("**Verdict per path.** A solver is robust on a singular path, on a robot, when all four hold "
-      "(each threshold with its reason):")
-    TAB(["clause", "why this threshold"], [[c, r] for c, r in RULE_REASONS])
-    P("It is more robust than `pinv` on the path when the rule holds on every robot. The reasons column "
-      "names every clause that failed, per robot.")
-    verdicts = []
+def _judged(path):
+    """The speed and tracking metrics the rule judges on `path` (reach: while reachable)."""
+    if path == "reach":
+        return "peak_joint_speed_ratio_reachable", "mean_error_reachable_m"
+    return "peak_joint_speed_ratio", "mean_error_m"
+
+
+POSTURE_SOLVERS = ["pinv", "dls", "rtk", "qp-exact", "qp-pdnn"]  # posture_sweep_files' five
+
+
+def _postures(D, Sweep, metrics):
+    """{path: {robot: [{solver: {metric: value}}, ...]}}: per start posture the rows of the five
+    solvers the posture sweeps run (DATA/<path>_postures_<robot>/), the scenario's own posture first
+    (from its every-solver sweep, those five solvers' rows)."""
+    out = {}
     for path in SINGULAR_PATHS:
-        per_robot = {r: robust_on(path, metrics[path][r]) for r, _ in ROBOTS}
+        out[path] = {}
+        for robot, _ in ROBOTS:
+            own = {s: m for s, m in metrics[path][robot].items() if s in POSTURE_SOLVERS}
+            sw = Sweep(os.path.join(D, "%s_postures_%s" % (path, robot), "sweep.csv"))
+            key = "start" if sw.has("start") else "initial_posture"  # wrist: posture and path together
+            by_posture = {}
+            for r in sw.rows:
+                by_posture.setdefault(sw.get(r, key), {})[sw.get(r, "solver")] = {
+                    k: sw.get(r, k, float) for k in RULE_METRICS if sw.has(k)}
+            out[path][robot] = [own] + list(by_posture.values())
+    return out
+
+
+def _clause_counts(verdicts, c):
+    """{clause: in how many postures it failed} for candidate c (verdicts: robust_on per posture)."""
+    counts = {}
+    for v in verdicts:
+        for w in v.get(c, []):
+            key = next(v_ for k_, v_ in CLAUSE_NAMES if w.startswith(k_))
+            counts[key] = counts.get(key, 0) + 1
+    return ", ".join("%s (%d)" % kv for kv in sorted(counts.items(), key=lambda kv: -kv[1])) or "-"
+
+
+def _verdicts(postures, P, TAB):
+    """The rule (RULE_REASONS) and its verdict per path and candidate over every robot and start
+    posture."""
+    P("**Verdict per path.** A solver is robust on a singular path, on a robot, from a start posture, "
+      "when all four hold (each threshold with its reason):")
+    TAB(["clause", "why this threshold"], [[c, r] for c, r in RULE_REASONS])
+    n = len(postures["reach"][ROBOTS[0][0]])
+    P("Each path runs on each robot from %d start postures: the scenario's own (`scenarios/<robot>/<path>.yaml`) "
+      "and %d seeded ones (below), with pinv, dls, rtk, qp-exact and qp-pdnn; the tracking clause's reference "
+      "is the best of these that stays within its bounds in that posture. A solver is more robust than `pinv` "
+      "on the path when the rule holds from every start posture on every robot: a method's robustness must "
+      "not depend on where the arm happens to start, since a user meets the singularity from whatever posture "
+      "the task leaves. The counts say how close a \"no\" is; the clauses column counts, per robot, the "
+      "postures each clause failed in." % (n, n - 1))
+    table = []
+    for path in SINGULAR_PATHS:
+        per_robot = {r: [robust_on(path, rows) for rows in postures[path][r]] for r, _ in ROBOTS}
         for c in CANDIDATES:
-            fails = [(name, per_robot[r].get(c)) for r, name in ROBOTS if c in per_robot[r]]
-            holds = [name for name, why in fails if not why]
-            reasons = "; ".join("%s: %s" % (name, ", ".join(why)) for name, why in fails if why) or "-"
-            tested = [name for r, name in ROBOTS if speed_tested(path, metrics[path][r])]
-            verdicts.append([path, c, ", ".join(holds) or "none",
-                             "**yes**" if fails and len(holds) == len(fails) else "**no**", reasons,
-                             ", ".join(tested) or "none"])
-    TAB(["path", "solver", "robust on", "more robust than pinv (every robot)?", "reasons (clauses that failed)",
-         "speed clause judged on (pinv beyond a limit)"], verdicts)
+            holds = {r: sum(1 for v in per_robot[r] if c in v and not v[c]) for r, _ in ROBOTS}
+            runs = {r: sum(1 for v in per_robot[r] if c in v) for r, _ in ROBOTS}
+            every = all(runs[r] and holds[r] == runs[r] for r, _ in ROBOTS)
+            tested = {r: sum(1 for rows in postures[path][r] if speed_tested(path, rows)) for r, _ in ROBOTS}
+            table.append([path, c, ", ".join("%s %d/%d" % (name, holds[r], runs[r]) for r, name in ROBOTS),
+                          "**yes**" if every else "**no**",
+                          "; ".join("%s: %s" % (name, _clause_counts(per_robot[r], c)) for r, name in ROBOTS
+                                    if holds[r] < runs[r]) or "-",
+                          ", ".join("%s %d/%d" % (name, tested[r], len(postures[path][r])) for r, name in ROBOTS)])
+    TAB(["path", "solver", "rule holds (start postures, per robot)", "more robust than pinv (every robot and "
+         "posture)?", "failed clauses (postures)", "speed clause judged (postures where pinv exceeds a limit)"], table)
 
 
 CLAUSE_NAMES = [("left", "bounds"), ("Δr", "tracking"), ("rotation", "rotation"), ("stood", "stall"),
                 ("peak", "speed")]  # robust_on's reasons by their first word
-POSTURE_PATHS = ["reach", "elbow"]  # DATA/<path>_postures_<robot>/ (ikbench report, posture_sweep_files)
 
 
-def _posture_variation(D, Sweep, P, TAB, np):
-    """The rule and its figures over seeded start postures: per path, robot and candidate, in how
-    many postures the rule holds, and the median and range of what it judges."""
+def _posture_variation(postures, P, TAB, np):
+    """What the rule judges, over the start postures: per path, robot and candidate, the median and
+    range of the tracking error and the peak speed, pinv's peak and the longest stall."""
     P("**Over start postures.** One posture per robot and path decides little: pinv's peak moves with "
-      "where its steps land near the singular posture. The reach and elbow paths also run from seeded "
-      "start postures found by inverse kinematics a few cm from r_d(0) (`ikb::place`, the same as "
-      "`ikbench bench`), with pinv, dls, rtk, qp-exact and qp-pdnn; the rule is applied per posture "
-      "(its tracking reference: the best bounded solver of these five). Median (min-max) over the postures:")
-    table = []
-    for path in POSTURE_PATHS:
-        speed = "peak_joint_speed_ratio_reachable" if path == "reach" else "peak_joint_speed_ratio"
-        track = "mean_error_reachable_m" if path == "reach" else "mean_error_m"
-        for robot, name in ROBOTS:
-            sw = Sweep(os.path.join(D, "%s_postures_%s" % (path, robot), "sweep.csv"))
-            by_posture = {}
-            for r in sw.rows:
-                by_posture.setdefault(sw.get(r, "initial_posture"), {})[sw.get(r, "solver")] = {
-                    k: sw.get(r, k, float) for k in RULE_METRICS if sw.has(k)}
-            verdicts = [robust_on(path, rows) for rows in by_posture.values()]
-            pinv = [rows[REF][speed] for rows in by_posture.values() if REF in rows]
+      "where its steps land near the singular posture. The seeded postures are found by inverse kinematics "
+      "(`ikb::place`, the same as `ikbench bench`): for reach and elbow a few cm from r_d(0) on the "
+      "scenario's path; for wrist each posture gets its own wrist path, built as the scenario's is (the wrist "
+      "joint moved to 0.5 rad from its alignment, the flange held where it then is and turned about that "
+      "joint's axis by 1 rad and back), so every posture crosses the alignment twice. Median (min-max) over "
+      "the start postures (the scenario's included):")
 
-            def spread(vals, fmt):
-                vals = [v for v in vals if math.isfinite(v)]
-                return (fmt % np.median(vals) + " (" + fmt % min(vals) + "-" + fmt % max(vals) + ")") if vals else "-"
+    def spread(vals, fmt):
+        vals = [v for v in vals if math.isfinite(v)]
+        return (fmt % np.median(vals) + " (" + fmt % min(vals) + "-" + fmt % max(vals) + ")") if vals else "-"
+    table = []
+    for path in SINGULAR_PATHS:
+        speed, track = _judged(path)
+        for robot, name in ROBOTS:
+            runs = postures[path][robot]
+            pinv = [rows[REF][speed] for rows in runs if REF in rows]
             for c in CANDIDATES:
-                rows = [p[c] for p in by_posture.values() if c in p]
-                holds = sum(1 for v in verdicts if c in v and not v[c])
-                clauses = {}
-                for v in verdicts:
-                    for w in v.get(c, []):
-                        key = next(v_ for k_, v_ in CLAUSE_NAMES if w.startswith(k_))
-                        clauses[key] = clauses.get(key, 0) + 1
-                table.append([path, name, c, "%d of %d" % (holds, len(rows)),
-                              spread([1e3 * m[track] for m in rows], "%.1f"), spread([m[speed] for m in rows], "%.2f"),
-                              spread(pinv, "%.2f"), "%.2f" % max(m["longest_stall_s"] for m in rows),
-                              ", ".join("%s (%d)" % kv for kv in sorted(clauses.items(), key=lambda kv: -kv[1])) or "-"])
-    TAB(["path", "robot", "solver", "rule holds in", "Δr [mm]", "peak θ̇ᵢ/θ̇maxᵢ", "pinv's peak", "longest stall [s]",
-         "failed clauses (postures)"], table)
+                rows = [p[c] for p in runs if c in p]
+                table.append([path, name, c, spread([1e3 * m[track] for m in rows], "%.2f"),
+                              spread([m[speed] for m in rows], "%.2f"), spread(pinv, "%.2f"),
+                              "%.2f" % max(m["longest_stall_s"] for m in rows)])
+    TAB(["path", "robot", "solver", "Δr [mm]", "peak θ̇ᵢ/θ̇maxᵢ", "pinv's peak", "longest stall [s]"], table)
 
 
 def _stalls(D, metrics, P, np):
@@ -363,34 +419,26 @@ def _stalls(D, metrics, P, np):
                 m = metrics[path][robot].get(c)
                 if not m or not m["longest_stall_s"] > STALL_MAX_S or c not in TRACE_SOLVERS:
                     continue
-                t, dq, xd = _trace(os.path.join(D, path, robot, c, "trace.csv"))
-                with open(os.path.join(D, path, robot, c, "trace.csv"), encoding="utf-8") as f:
-                    header = f.readline().strip().split(",")
-                q = np.loadtxt(os.path.join(D, path, robot, c, "trace.csv"), delimiter=",", skiprows=1, ndmin=2)[
-                    :, [i for i, h in enumerate(header) if h.startswith("q")]]
-                still = (np.linalg.norm(dq, axis=1) <= 1e-3) & (t >= 0)
-                best, start = (0, 0), None
-                for i, s_ in enumerate(list(still) + [False]):
-                    if s_ and start is None:
-                        start = i
-                    elif not s_ and start is not None:
-                        best = max(best, (i - start, start))
-                        start = None
-                n, a = best
+                t, dq, xd, q = _trace(os.path.join(D, path, robot, c, "trace.csv"))
+                n, a = _longest_stall(t, dq, xd, ARMS[robot]["reach"], np)
                 lo, hi = np.array(ARMS[robot]["lower_limits"]), np.array(ARMS[robot]["upper_limits"])
                 at = ["%d (%s limit, %.4g rad)" % (j + 1, "lower" if q[a, j] - lo[j] < 1e-3 else "upper", q[a, j])
                       for j in range(q.shape[1]) if q[a, j] - lo[j] < 1e-3 or hi[j] - q[a, j] < 1e-3]
+                infeasible = m.get("time_infeasible_s", float("nan"))
+                why = ("the task is infeasible within the bounds for %.2f s of the run (`time_infeasible_s`), so each "
+                       "of those steps is the bounded least squares of the fallback (checked against a brute-force "
+                       "fit by tests/qp_exact_test.cpp): θ̇ ≈ 0 is then the best velocity within the bounds, i.e. no "
+                       "joint velocity the bounds allow reduces the linearised error. That is a property of the "
+                       "velocity-level problem at that posture (joints pinned at their limits near the stretched "
+                       "arm's singularity), not a defect of the solver: getting out needs a motion that first moves "
+                       "away from the target, which a velocity-level step that minimises the error cannot take."
+                       % infeasible) if infeasible > 0 else (
+                       "the task was feasible at every step (`time_infeasible_s` 0), so standing still was the "
+                       "solver's own step, not forced by the bounds.")
                 P("**Why %s stalls on %s's %s path.** It stands still for %.2f s (t = %.2f-%.2f s) while the target "
-                  "moves on%s; the task is infeasible within the bounds for %.2f s of the run (`time_infeasible_s`), "
-                  "so each of those steps is the bounded least squares of the fallback (checked against a "
-                  "brute-force fit by tests/qp_exact_test.cpp): θ̇ ≈ 0 is then the best velocity within the bounds, i.e. no joint velocity the "
-                  "bounds allow reduces the linearised error. That is a property of the velocity-level problem at "
-                  "that posture (joints pinned at their limits near the stretched arm's singularity), not a defect "
-                  "of the solver: getting out needs a motion that first moves away from the target, which a "
-                  "velocity-level step that minimises the error cannot take."
+                  "moves on within the reach%s; %s"
                   % (c, name, path, m["longest_stall_s"], t[a], t[min(a + n, len(t) - 1)],
-                     (", with joints " + ", ".join(at) + " pinned") if at else "",
-                     metrics[path][robot].get(c, {}).get("time_infeasible_s", float("nan"))))
+                     (", with joints " + ", ".join(at) + " pinned") if at else "", why))
 
 
 SPEED_LABEL = r"$\max_i\ |\dot\theta_i| / \dot\theta_{\max,i}$"
@@ -409,7 +457,7 @@ def _speed_figure(D, path, fig_name, what, save, plt, np, IMG):
         for s in TRACE_SOLVERS:
             trace = os.path.join(D, path, robot, s, "trace.csv")
             srcs.append(trace)
-            t, dq, xd = _trace(trace)
+            t, dq, xd, _ = _trace(trace)
             keep = t >= 0
             ratio = np.max(np.abs(dq[keep]) / vmax, axis=1)
             ax.plot(t[keep], np.maximum(ratio, 1e-4), color=color_of(s), linewidth=1, label=s)

@@ -102,12 +102,12 @@ std::vector<std::pair<std::string, std::string>> posture_sweep_files(const std::
                                                                     const fs::path& folder) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& run : runs) {
-    if (run.path == "wrist") continue;  // its path is built around its own posture (design_wrist)
     const Scenario& sc = run.scenario;
+    const bool wrist = run.path == "wrist";
     const auto model = shared_model(sc.model);
     PlacedPath path;
     path.name = run.path;
-    path.family = PathFamily::stretch;
+    path.family = wrist ? PathFamily::wrist : PathFamily::stretch;
     path.type = sc.trajectory_type;
     path.params = sc.trajectory_params;
     path.duration = sc.duration;
@@ -115,19 +115,17 @@ std::vector<std::pair<std::string, std::string>> posture_sweep_files(const std::
     PlaceOptions options;
     options.postures = kSingularPostures;
     options.attempts = 30 * kSingularPostures;  // the report's budget: 300 descents a path
-    place_detail::find_postures(path, *model, model->site_id(sc.site), options);
+    // the wrist path is built around each posture (held where it puts the flange, turned about its
+    // wrist joint's axis), so posture and path are one joint dimension `start`
+    if (wrist) place_detail::design_wrist(path, *model, model->site_id(sc.site), options);
+    else place_detail::find_postures(path, *model, model->site_id(sc.site), options);
     std::string yaml = "# ikbench report: " + run.path + " of " + run.robot + " from " +
                        std::to_string(path.postures.size()) + " seeded start postures (ikb::place)\nscenario: '" +
-                       yaml_quoted(fs::absolute(sc.file).lexically_normal().string()) + "'\ngrid:\n  initial_posture:\n";
-    for (const JointVec& q : path.postures) {
-      yaml += "    - [";
-      for (int j = 0; j < q.size(); ++j) {
-        char b[32];
-        std::snprintf(b, sizeof b, "%s%.6f", j ? ", " : "", q(j));
-        yaml += b;
-      }
-      yaml += "]\n";
-    }
+                       yaml_quoted(fs::absolute(sc.file).lexically_normal().string()) + "'\ngrid:\n" +
+                       (wrist ? "  start:\n" : "  initial_posture:\n");
+    for (std::size_t i = 0; i < path.postures.size(); ++i)
+      yaml += wrist ? "    - {initial_posture: " + posture_yaml(path.postures[i]) + ", trajectory: " + trajectory_yaml(path, i) + "}\n"
+                    : "    - " + posture_yaml(path.postures[i]) + "\n";
     yaml += "  solver: [pinv, dls, rtk, qp-exact, qp-pdnn]\n";
     const std::string name = run.path + "_postures_" + run.robot;
     const fs::path file = folder / (name + ".yaml");

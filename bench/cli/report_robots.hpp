@@ -40,9 +40,11 @@ const std::vector<std::string>& singular_trace_solvers();
 // DATA/robots.json: per robot its name, title, figure-eight sweep, and from its reach scenario's
 // arm the velocity and position limits and the reach (shoulder, joint 1's axis, R) the figures draw.
 std::string robots_json(const std::vector<ReportRobot>& robots, const std::vector<SingularRun>& runs);
-// The reach and elbow paths from kSingularPostures seeded start postures (ikb::place, a few cm from
-// r_d(0)): per robot and path a sweep file over `initial_posture` and five solvers (pinv, dls,
-// rtk, qp-exact, qp-pdnn), written into `folder`; (sweep name "<path>_postures_<robot>", file).
+// The singular paths from kSingularPostures seeded start postures (ikb::place): per robot and path a
+// sweep file over five solvers (pinv, dls, rtk, qp-exact, qp-pdnn) and, for reach and elbow,
+// `initial_posture` (found a few cm from r_d(0)); for wrist, `start`, a joint dimension of the
+// posture and the wrist path built around it (place_detail::design_wrist). Written into `folder`;
+// returns (sweep name "<path>_postures_<robot>", file).
 inline constexpr int kSingularPostures = 10;
 std::vector<std::pair<std::string, std::string>> posture_sweep_files(const std::vector<SingularRun>& runs,
                                                                     const std::filesystem::path& folder);
