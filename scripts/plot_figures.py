@@ -176,7 +176,7 @@ def save(fig, out_dir, stem, written, sources, title):
         final = os.path.join(out_dir, "%s.%s" % (stem, ext))
         tmp = os.path.join(out_dir, ".%s.tmp.%d.%s" % (stem, os.getpid(), ext))
         try:
-            fig.savefig(tmp, dpi=120, format=ext)
+            fig.savefig(tmp, dpi=120, format=ext, metadata={"Date": None} if ext == "svg" else None)  # no date: same data, same bytes
             os.replace(tmp, final)
         except BaseException:
             if os.path.exists(tmp):
