@@ -2,7 +2,8 @@
 """The report's singularity verdict rule (scripts/report_robots.py, robust_on) on real runs: on
 the LWR's reach path a solver made to stand still (fault-stall of tests/plugins/faulty_plugin.cpp,
 θ̇ = 0 from t = 1 s) fails the rule for its stall, qp-exact beside it passes, and each clause fails
-on the row that breaks it (a velocity bound left, a lag, pinv's own peak). Usage:
+on the row that breaks it (a velocity bound left, a lag, pinv's own peak); the verdict over start
+postures is yes only when the rule holds in every posture of every robot. Usage:
 report_rule_test.py --ikbench BIN --faulty PLUGIN.so"""
 import argparse
 import json
@@ -64,5 +65,24 @@ with tempfile.TemporaryDirectory() as d:
     v = report_robots.robust_on("reach", {"pinv": calm, "qp-exact": base}, ["qp-exact"])["qp-exact"]
     expect(v == [] and not report_robots.speed_tested("reach", {"pinv": calm}),
            "where pinv stays within its limits the speed clause is not judged")
+
+    # the verdict table over start postures (_verdicts): two robots, three postures each; the
+    # candidate stalls in one posture of one robot, so it is "no" with that robot and count named
+    report_robots.ROBOTS[:] = [("a", "Arm A"), ("b", "Arm B")]
+    stalled = dict(base, longest_stall_s=2.0)
+    good = {"pinv": rows["pinv"], "qp-exact": base}
+    postures = {p: {"a": [good, good, good], "b": [good, {"pinv": rows["pinv"], "qp-exact": stalled}, good]}
+                for p in report_robots.SINGULAR_PATHS}
+    tables = []
+    report_robots._verdicts(postures, lambda *_: None, lambda header, t: tables.append((header, t)))
+    verdicts = {(r[0], r[1]): r for r in tables[-1][1]}
+    row = verdicts[("reach", "qp-exact")]
+    expect(row[2] == "Arm A 3/3, Arm B 2/3" and row[3] == "**no**" and row[4] == "Arm B: stall (1)",
+           "one stalled posture of one robot makes the verdict no, named with its count: %s" % row[2:5])
+    postures = {p: {"a": [good] * 3, "b": [good] * 3} for p in report_robots.SINGULAR_PATHS}
+    tables = []
+    report_robots._verdicts(postures, lambda *_: None, lambda header, t: tables.append((header, t)))
+    row = {(r[0], r[1]): r for r in tables[-1][1]}[("reach", "qp-exact")]
+    expect(row[3] == "**yes**" and row[4] == "-", "the rule holding in every posture of every robot is yes: %s" % row[2:5])
 
 sys.exit(1 if failures else 0)
