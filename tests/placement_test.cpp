@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -95,11 +96,13 @@ TEST(Placement, TheStandardFigureEightFollowsTheShoulder) {
 // The wrist path of every start posture keeps its wrist joint inside the range: the exact solution
 // turns q_j from v + 0.5 through the alignment v to v − 0.5 and back, so both ends must be inside
 // (a path whose far side lies beyond a limit is not a singular path but a blocked one). Every
-// robot folder of models/, the site of its wrist scenario.
+// robot folder of models/ with a wrist scenario, the site of that scenario.
 TEST(Placement, TheWristPathOfEveryPostureStaysInsideTheWristJointsRange) {
   for (const RobotFolder& f : robot_folders(IKB_SOURCE_DIR "/models")) {
     SCOPED_TRACE(f.name);
-    const Scenario sc = load_scenario(std::string(IKB_SOURCE_DIR "/scenarios/") + f.name + "/wrist.yaml");
+    const std::string file = std::string(IKB_SOURCE_DIR "/scenarios/") + f.name + "/wrist.yaml";
+    if (!std::filesystem::is_regular_file(file)) continue;  // a robot folder needs no scenarios
+    const Scenario sc = load_scenario(file);
     const auto model = shared_model(sc.model);
     PlacedPath path = hand_path(sc);
     path.name = "wrist";

@@ -1,14 +1,16 @@
-// The same checks over every robot model directory models/<robot>/ (issue 9): the URDF (source of
-// truth, read with urdfdom and kdl_parser/KDL), the MuJoCo scene (read with MuJoCo's own
-// mj_loadXML and mj_kinematics, not through RobotModel) and the robot's published figures, written
-// here:
+// The same checks over every robot folder models/<robot>/ (robot_folders: a folder added there is
+// checked with no edit here): the URDF (source of truth, read with urdfdom and kdl_parser/KDL), the
+// MuJoCo scene (read with MuJoCo's own mj_loadXML and mj_kinematics, not through RobotModel) and,
+// for the robots whose published figures are written here (published_figures), those figures:
 //   * the scene's shape: joints joint_1..n (hinge, limited), site `ee` on link_n, floor, light,
 //     camera `overview`, one position servo per joint, numerics velocity_limit/effort_limit;
 //   * MuJoCo `ee` vs KDL FK of the chain base_link -> flange vs the manufacturer's DH table, at
 //     2000 seeded configurations within the limits, to 1e-9 m and 1e-9 rad;
 //   * joint limits (position, velocity, effort): urdfdom = MJCF = the published values;
 //   * masses and inertials: urdfdom = MJCF, total = the source's; CoMs in motion, MuJoCo = KDL;
-//   * scenarios/<robot>/figure8.yaml: the initial posture's flange is 2-5 cm from r_d(0).
+//   * scenarios/<robot>/figure8.yaml (where there is one): the initial posture's flange is 2-5 cm
+//     from r_d(0).
+// A folder without published figures gets every check that compares its own files.
 // The build passes IKB_SOURCE_DIR, the absolute path of the repository, as a string literal.
 
 #include <gtest/gtest.h>
@@ -24,8 +26,11 @@
 #include <kdl_parser/kdl_parser.hpp>
 #include <urdf_parser/urdf_parser.h>
 
+#include "ikb/runner/robots.hpp"
+
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -52,11 +57,12 @@ struct DhRow {
 struct RobotSpec {
   std::string dir;    // models/<dir>/, scenarios/<dir>/figure8.yaml
   std::string urdf;   // file name in models/<dir>/
-  bool modified_dh;   // Craig's convention
+  bool modified_dh = false;   // Craig's convention
   std::vector<DhRow> dh;  // n rows, plus one fixed flange row for the modified convention
   // Published limits, as in the model files' headers.
   std::vector<double> lower, upper, velocity, effort;  // rad, rad/s, N m
-  double moving_mass;  // kg, the links' total as in the source of the inertials
+  double moving_mass = 0;  // kg, the links' total as in the source of the inertials
+  bool published() const { return !dh.empty(); }  // false: a folder without figures written here
 };
 
 // gtest names a failing case by its robot rather than by a byte dump.
@@ -76,7 +82,7 @@ std::vector<double> negated(std::vector<double> v) {
   return v;
 }
 
-std::vector<RobotSpec> robots() {
+std::vector<RobotSpec> published_figures() {
   const double h = kPi / 2;
   std::vector<RobotSpec> r;
   {  // models/kuka_lwr/README.md (Robotics Toolbox `lwr`); CentroEPiaggio lwr_description limits
@@ -111,6 +117,26 @@ std::vector<RobotSpec> robots() {
   return r;
 }
 
+// Every folder of models/: its published figures where published_figures() has them, else its
+// name and its URDF (the folder's one *.urdf) only.
+std::vector<RobotSpec> robot_cases() {
+  const std::vector<RobotSpec> published = published_figures();
+  std::vector<RobotSpec> out;
+  for (const ikb::RobotFolder& f : ikb::robot_folders(IKB_SOURCE_DIR "/models")) {
+    const auto p = std::find_if(published.begin(), published.end(), [&](const RobotSpec& r) { return r.dir == f.name; });
+    if (p != published.end()) {
+      out.push_back(*p);
+      continue;
+    }
+    RobotSpec s;
+    s.dir = f.name;
+    for (const auto& e : std::filesystem::directory_iterator(f.dir))
+      if (e.path().extension() == ".urdf") s.urdf = e.path().filename().string();
+    out.push_back(s);
+  }
+  return out;
+}
+
 Eigen::Matrix4d dh_forward_kinematics(const RobotSpec& s, const std::vector<double>& q) {
   Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
   for (std::size_t i = 0; i < s.dh.size(); ++i) {
@@ -139,14 +165,18 @@ class RobotFiles : public ::testing::TestWithParam<RobotSpec> {
  protected:
   void SetUp() override {
     const RobotSpec& s = GetParam();
-    n_ = static_cast<int>(s.lower.size());
     dir_ = std::string(IKB_SOURCE_DIR) + "/models/" + s.dir;
+    ASSERT_FALSE(s.urdf.empty()) << dir_ << ": no *.urdf";
     scene_ = dir_ + "/scene.xml";
     urdf_path_ = dir_ + "/" + s.urdf;
     char err[1000] = "";
     model_.reset(mj_loadXML(scene_.c_str(), nullptr, err, sizeof err));
     ASSERT_NE(model_, nullptr) << "mj_loadXML(" << scene_ << ") failed: " << err;
     data_.reset(mj_makeData(model_.get()));
+    n_ = model_->njnt;
+    if (s.published()) {
+      ASSERT_EQ(n_, static_cast<int>(s.lower.size())) << "joints against the published table";
+    }
     urdf_ = urdf::parseURDFFile(urdf_path_);
     ASSERT_NE(urdf_, nullptr) << "urdf::parseURDFFile(" << urdf_path_ << ") failed";
     ASSERT_TRUE(kdl_parser::treeFromFile(urdf_path_, tree_)) << "kdl_parser failed on " << urdf_path_;
@@ -163,7 +193,7 @@ class RobotFiles : public ::testing::TestWithParam<RobotSpec> {
   std::vector<double> random_configuration(std::mt19937_64& rng) const {
     std::vector<double> q(n_);
     for (int i = 0; i < n_; ++i)
-      q[i] = std::uniform_real_distribution<double>(GetParam().lower[i], GetParam().upper[i])(rng);
+      q[i] = std::uniform_real_distribution<double>(model_->jnt_range[2 * i], model_->jnt_range[2 * i + 1])(rng);
     return q;
   }
 
@@ -242,9 +272,10 @@ TEST_P(RobotFiles, ForwardKinematicsAgreeMujocoKdlDh) {
     Eigen::Matrix3d rk;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) rk(a, b) = f.M(a, b);
-    const Eigen::Matrix4d t = dh_forward_kinematics(GetParam(), q);
     pos_kdl = std::max(pos_kdl, (ee_position() - Eigen::Vector3d(f.p.x(), f.p.y(), f.p.z())).norm());
     rot_kdl = std::max(rot_kdl, angle_between(ee_rotation(), rk));
+    if (!GetParam().published()) continue;
+    const Eigen::Matrix4d t = dh_forward_kinematics(GetParam(), q);
     pos_dh = std::max(pos_dh, (ee_position() - t.block<3, 1>(0, 3)).norm());
     rot_dh = std::max(rot_dh, angle_between(ee_rotation(), t.block<3, 3>(0, 0)));
   }
@@ -253,8 +284,10 @@ TEST_P(RobotFiles, ForwardKinematicsAgreeMujocoKdlDh) {
   EXPECT_LE(pos_dh, kTol) << "MuJoCo ee vs the published DH table, m";
   EXPECT_LE(rot_dh, kTol) << "MuJoCo ee vs the published DH table, rad";
   std::cout << GetParam().dir << ": max over " << kSamples << " configurations: MuJoCo vs KDL "
-            << pos_kdl << " m, " << rot_kdl << " rad; MuJoCo vs DH " << pos_dh << " m, " << rot_dh
-            << " rad\n";
+            << pos_kdl << " m, " << rot_kdl << " rad; MuJoCo vs DH "
+            << (GetParam().published() ? std::to_string(pos_dh) + " m, " + std::to_string(rot_dh) + " rad"
+                                       : std::string("(no published DH table)"))
+            << "\n";
 }
 
 TEST_P(RobotFiles, LimitsAgreeUrdfMjcfPublished) {
@@ -278,6 +311,7 @@ TEST_P(RobotFiles, LimitsAgreeUrdfMjcfPublished) {
     EXPECT_NEAR(model_->numeric_data[model_->numeric_adr[vel] + i], l.velocity, kTol);
     EXPECT_NEAR(model_->numeric_data[model_->numeric_adr[eff] + i], l.effort, kTol);
     EXPECT_NEAR(model_->actuator_forcerange[2 * i + 1], l.effort, kTol) << "servo force limit";
+    if (!s.published()) continue;
     EXPECT_NEAR(l.lower, s.lower[i], kTol);
     EXPECT_NEAR(l.upper, s.upper[i], kTol);
     EXPECT_NEAR(l.velocity, s.velocity[i], kTol);
@@ -324,7 +358,9 @@ TEST_P(RobotFiles, InertialsAgreeUrdfMjcf) {
   }
   const double mj_total = std::accumulate(model_->body_mass + 1, model_->body_mass + model_->nbody, 0.0);
   EXPECT_NEAR(mj_total, urdf_total, kTol) << "no mass outside link_1..link_n";
-  EXPECT_NEAR(urdf_total, GetParam().moving_mass, kTol);
+  if (GetParam().published()) {
+    EXPECT_NEAR(urdf_total, GetParam().moving_mass, kTol);
+  }
 }
 
 // The inertial frames move alike: every link's CoM and frame origin, MuJoCo vs KDL, at seeded
@@ -395,7 +431,9 @@ class ScenarioChain {
 };
 
 TEST_P(RobotFiles, Figure8ScenarioStartsNearThePath) {
-  const ScenarioChain sc(std::string(IKB_SOURCE_DIR) + "/scenarios/" + GetParam().dir + "/figure8.yaml");
+  const std::string file = std::string(IKB_SOURCE_DIR) + "/scenarios/" + GetParam().dir + "/figure8.yaml";
+  if (!std::filesystem::is_regular_file(file)) GTEST_SKIP() << file << ": none (a robot folder needs no scenarios)";
+  const ScenarioChain sc(file);
   EXPECT_EQ(sc.path_of("model"), std::filesystem::weakly_canonical(scene_).string());
   EXPECT_EQ(sc.path_of("urdf"), std::filesystem::weakly_canonical(urdf_path_).string());
   for (const char* key : {"solver_params.kdl.base", "solver_params.kdl.tip"})
@@ -404,8 +442,8 @@ TEST_P(RobotFiles, Figure8ScenarioStartsNearThePath) {
   const auto q = sc.at("initial_posture").first.as<std::vector<double>>();
   ASSERT_EQ(static_cast<int>(q.size()), n_);
   for (int i = 0; i < n_; ++i) {
-    EXPECT_GT(q[i], GetParam().lower[i]) << joint_name(i);
-    EXPECT_LT(q[i], GetParam().upper[i]) << joint_name(i);
+    EXPECT_GT(q[i], model_->jnt_range[2 * i]) << joint_name(i);
+    EXPECT_LT(q[i], model_->jnt_range[2 * i + 1]) << joint_name(i);
   }
   EXPECT_EQ(static_cast<int>(sc.at("H").first.size()), n_) << "H: one weight per joint";
   mujoco_kinematics(q);
@@ -418,7 +456,16 @@ TEST_P(RobotFiles, Figure8ScenarioStartsNearThePath) {
   EXPECT_LE(gap, 0.05);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, RobotFiles, ::testing::ValuesIn(robots()),
+// Every robot of published_figures() is a folder of models/: a renamed or removed folder leaves no
+// figures that silently check nothing.
+TEST(RobotFolders, EveryPublishedTableNamesAFolder) {
+  const auto cases = robot_cases();
+  for (const RobotSpec& p : published_figures())
+    EXPECT_TRUE(std::any_of(cases.begin(), cases.end(), [&](const RobotSpec& c) { return c.dir == p.dir; }))
+        << p.dir << ": published figures for a folder models/ does not have";
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, RobotFiles, ::testing::ValuesIn(robot_cases()),
                          [](const ::testing::TestParamInfo<RobotSpec>& p) { return p.param.dir; });
 
 }  // namespace
