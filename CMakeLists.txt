@@ -72,6 +72,8 @@ foreach(part KDL RENDER)
   endif()
 endforeach()
 
+include(cmake/precompile.cmake)
+
 # Absolute paths the tests and the CLI default to (scenarios name their model relative to themselves).
 set(IKB_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 

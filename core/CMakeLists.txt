@@ -6,3 +6,4 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ikb/core/versi
 target_include_directories(ikb_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_core PUBLIC Eigen3::Eigen PRIVATE ikb::options)
+ikb_precompile(ikb_core ${IKB_PCH_EIGEN})

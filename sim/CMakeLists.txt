@@ -6,3 +6,4 @@ target_include_directories(ikb_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_sim PUBLIC ikb::core mujoco::mujoco Eigen3::Eigen PRIVATE ikb::options ${urdfdom_LIBRARIES})
 target_include_directories(ikb_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+ikb_precompile(ikb_sim <mujoco/mujoco.h> ${IKB_PCH_EIGEN})

@@ -38,6 +38,7 @@ target_compile_definitions(ikb_tests PRIVATE
   IKB_MODELS_DIR="${IKB_SOURCE_DIR}/models"
   IKB_CLI="$<TARGET_FILE:ikbench>")
 add_dependencies(ikb_tests ikbench)
+ikb_precompile(ikb_tests <gtest/gtest.h> ${IKB_PCH_RUNNER})
 gtest_discover_tests(ikb_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Suites whose fixtures run whole simulations (SetUpTestSuite): one ctest per suite, so each
@@ -47,6 +48,7 @@ target_link_libraries(ikb_simulation_tests PRIVATE ikb::runner ikb::micro_record
   mujoco::mujoco GTest::gtest_main ikb::options)
 target_compile_definitions(ikb_simulation_tests PRIVATE IKB_SOURCE_DIR="${IKB_SOURCE_DIR}"
   IKB_MODELS_DIR="${IKB_SOURCE_DIR}/models")
+ikb_precompile(ikb_simulation_tests <gtest/gtest.h> ${IKB_PCH_RUNNER})
 foreach(suite PaperScenario RobotScenario PublishedServo DynamicMode BadDynamicScenario StepBuilder
         SixJointArm MetricsTable)
   add_test(NAME simulation.${suite} COMMAND ikb_simulation_tests "--gtest_filter=${suite}.*:*/${suite}.*")

@@ -18,3 +18,4 @@ target_link_libraries(ikbench PRIVATE ikb_cli_objects)
 # Plug-ins link nothing of ikbench: they call the binary's own functions (ParamSet, ...), so the
 # binary exports its symbols (-rdynamic).
 set_target_properties(ikbench PROPERTIES ENABLE_EXPORTS ON)
+ikb_precompile(ikb_cli_objects <CLI/CLI.hpp> ${IKB_PCH_RUNNER})

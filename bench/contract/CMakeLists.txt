@@ -7,3 +7,4 @@ add_library(ikb::contract ALIAS ikb_contract)
 target_include_directories(ikb_contract PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_contract PUBLIC ikb::sim ikb::solvers PRIVATE ikb::options)
+ikb_precompile(ikb_contract ${IKB_PCH_RUNNER})

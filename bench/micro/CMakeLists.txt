@@ -16,3 +16,4 @@ target_include_directories(ikb_micro PRIVATE ${IKB_SOURCE_DIR}/tests)
 target_link_libraries(ikb_micro PRIVATE ikb::contract ikb::micro_recorder ikb::kdl_peers ikb::runner
   benchmark::benchmark ikb::options)
 target_compile_definitions(ikb_micro PRIVATE IKB_SOURCE_DIR="${IKB_SOURCE_DIR}")
+ikb_precompile(ikb_micro <benchmark/benchmark.h> ${IKB_PCH_RUNNER})

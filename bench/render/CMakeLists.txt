@@ -6,3 +6,4 @@ target_include_directories(ikb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_include_directories(ikb_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(ikb_render PUBLIC ikb::runner ikb::sim mujoco::mujoco
   PRIVATE ${OSMESA_LIBRARY} ZLIB::ZLIB ikb::options)
+ikb_precompile(ikb_render ${IKB_PCH_RUNNER})

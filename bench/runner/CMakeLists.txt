@@ -35,3 +35,4 @@ if(IKB_WITH_KDL)  # the registry lists the KDL peers
   target_link_libraries(ikb_runner PRIVATE ikb::kdl_peers)
   target_compile_definitions(ikb_runner PRIVATE IKB_WITH_KDL=1)
 endif()
+ikb_precompile(ikb_runner ${IKB_PCH_RUNNER})

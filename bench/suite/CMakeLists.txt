@@ -5,3 +5,4 @@ add_library(ikb_suite src/bench_plan.cpp src/bench_score.cpp src/bench_output.cp
 add_library(ikb::suite ALIAS ikb_suite)
 target_include_directories(ikb_suite PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(ikb_suite PUBLIC ikb::runner ikb::place PRIVATE nlohmann_json::nlohmann_json ikb::options)
+ikb_precompile(ikb_suite ${IKB_PCH_RUNNER})

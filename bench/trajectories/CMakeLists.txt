@@ -7,3 +7,4 @@ add_library(ikb::trajectories ALIAS ikb_trajectories)
 target_include_directories(ikb_trajectories PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(ikb_trajectories PUBLIC ikb::core Eigen3::Eigen PRIVATE ikb::options)
+ikb_precompile(ikb_trajectories ${IKB_PCH_EIGEN})
