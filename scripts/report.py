@@ -3,10 +3,11 @@
 
     report.py --data DATA --out OUT
 
-DATA holds kinematic/, dynamic/, limit/ (ikbench run folders), sweep_k/, solvers/, gamma_mu/,
-dt/ (ikbench sweep folders: sweep.csv, sweep_timing.csv), renders/<solver>/still.png (+ *.mp4)
-and manifest.json. Writes OUT/figures/*.{png,svg} (Figs. 4-9 of the paper via plot_figures.py,
-and fig10-13 beyond it), OUT/report.md and OUT/report.html. Every number in the text is read
+DATA holds kinematic/, dynamic/, limit/ (ikbench run folders), the sweep folders manifest.json
+lists (sweep.csv, sweep_timing.csv), the singular paths' traces <path>/<robot>/<solver>/,
+renders/<solver>/still.png (+ *.mp4), robots.json and manifest.json. Writes OUT/figures/*.{png,svg}
+(Figs. 4-9 of the paper via plot_figures.py, and fig10-18 beyond it), OUT/report.md and
+OUT/report.html. Every number in the text is read
 from DATA here. Every file is written under a temporary name and renamed. A missing file or
 column prints one line naming the file on stderr and exits with status 2.
 
