@@ -23,16 +23,13 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <exception>
 #include <filesystem>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <utility>
@@ -42,6 +39,7 @@
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/core/error.hpp"
 #include "ikb/render/render.hpp"
+#include "ikb/runner/isolation.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/plugins.hpp"
 #include "ikb/runner/registry.hpp"
@@ -74,32 +72,26 @@ struct RunTask {
   fs::path out;
 };
 
-// Runs the tasks on `jobs` threads; each writes DIR/<solver>/{trace.csv,summary.json}.
+// Runs the tasks in `jobs` worker processes, the engine of `ikbench run` and `sweep`; each writes
+// DIR/<solver>/{trace.csv,summary.json}. A task that crashes or hangs fails the report, naming it.
 void run_tasks(const std::vector<RunTask>& tasks, unsigned jobs) {
-  std::atomic<std::size_t> next{0};
-  std::mutex m;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= tasks.size()) return;
-      try {
+  IsolationOptions io;
+  io.jobs = jobs;
+  io.case_timeout_s = kDefaultCaseTimeout;
+  io.step_timeout_s = kDefaultStepTimeout;
+  std::string failures;
+  run_isolated(
+      tasks.size(), io,
+      [&](std::size_t i) {
         const RunTask& t = tasks[i];
         write_run(t.out, run(*t.scenario, *t.model, t.solver));
-      } catch (...) {
-        std::lock_guard lock(m);
-        if (!error) error = std::current_exception();
-        next.store(tasks.size());
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  const unsigned n = static_cast<unsigned>(std::min<std::size_t>(jobs, tasks.size()));
-  for (unsigned j = 1; j < n; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+        return std::string();
+      },
+      [&](std::size_t i, const std::string& reason) {
+        failures += (failures.empty() ? "" : "; ") + tasks[i].solver + " on " + tasks[i].scenario->file + ": " + reason;
+      },
+      [](std::size_t, const std::string&) {});
+  if (!failures.empty()) throw InputError("report: a traced run failed: " + failures);
 }
 
 // Runs `python3 script --data DATA --out OUT`, its output passing through; returns its status.
