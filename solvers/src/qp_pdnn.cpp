@@ -44,15 +44,18 @@ void QpPdnn::rhs(const Problem& p, const JointVec& x, const TaskVec& y, JointVec
   network_rhs(p.H, p.H.transpose(), p.J, p.lower, p.upper, p.rdot, params_.gamma, params_.dual_bound, x, y, dx, dy);
 }
 
-// Off-diagonal entries of H all exactly zero (checked along the n·(n − 1) entries between
-// consecutive diagonal entries of the column-major storage).
+// Off-diagonal entries of H all exactly zero (checked along the n − 1 runs of n entries between
+// consecutive diagonal entries of the column-major storage, OR-ed lane by lane so that a fixed n
+// vectorises along the run).
 template <int N>
 bool is_diagonal(const JointMat& H) {
   const int n = N > 0 ? N : static_cast<int>(H.rows());
   const double* h = H.data();
-  std::uint64_t bits = 0;  // −0 counts as nonzero (then the dense path, same result)
+  std::uint64_t lanes[N > 0 ? N : kMaxDof] = {};  // −0 counts as nonzero (then the dense path, same result)
   for (int c = 0; c + 1 < n; ++c)
-    for (int k = 1; k <= n; ++k) bits |= std::bit_cast<std::uint64_t>(h[c * (n + 1) + k]);
+    for (int k = 0; k < n; ++k) lanes[k] |= std::bit_cast<std::uint64_t>(h[c * (n + 1) + 1 + k]);
+  std::uint64_t bits = 0;
+  for (int k = 0; k < n; ++k) bits |= lanes[k];
   return bits == 0;
 }
 
@@ -62,8 +65,10 @@ bool QpPdnn::integrate(const Problem& p, JointVec& qdot) {
                                                        : integrate_h<M, N, false>(p, qdot);
 }
 
+// flatten: every Eigen kernel of the loop inlined into it (GCC otherwise leaves the fixed-size
+// assignment loops and products out of line, a call and the operands through memory for each).
 template <int M, int N, bool Diag>
-bool QpPdnn::integrate_h(const Problem& p, JointVec& qdot) {
+__attribute__((flatten)) bool QpPdnn::integrate_h(const Problem& p, JointVec& qdot) {
   // The problem copied into fixed-size storage, joints zero-padded to an even count P so that
   // Eigen vectorises every joint-space operation in pairs (the padding stays 0: ξ± = 0, zero rows
   // and columns of H and J).
@@ -82,20 +87,39 @@ bool QpPdnn::integrate_h(const Problem& p, JointVec& qdot) {
     lower.resize(np), upper.resize(np), x.resize(np), hdiag.resize(np);
     if (!Diag) Hfull.resize(np, np);
   }
-  for (int i = n; i < np; ++i) {  // the padding
-    lower(i) = upper(i) = x(i) = hdiag(i) = 0.0;
-    for (int k = 0; k < M; ++k) Jt(i, k) = 0.0;
+  if constexpr (N != Eigen::Dynamic) {  // fixed-size copies: unrolled, vectorised where contiguous
+    using Col = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
+    using Sq = Eigen::Map<const Eigen::Matrix<double, N, N>>;
+    Jt.template topRows<N>() = Eigen::Map<const Eigen::Matrix<double, M, N>>(p.J.data()).transpose();
+    lower.template head<N>() = Col(p.lower.data());
+    upper.template head<N>() = Col(p.upper.data());
+    x.template head<N>() = Col(x_.data());
+    if constexpr (Diag) hdiag.template head<N>() = Sq(p.H.data()).diagonal();
+    else Hfull.template topLeftCorner<N, N>() = Sq(p.H.data());
+    if constexpr (P > N) {  // the padding
+      Jt.template bottomRows<P - N>().setZero();
+      lower.template tail<P - N>().setZero();
+      upper.template tail<P - N>().setZero();
+      x.template tail<P - N>().setZero();
+      if constexpr (Diag) {
+        hdiag.template tail<P - N>().setZero();
+      } else {
+        Hfull.template bottomRows<P - N>().setZero();
+        Hfull.template topRightCorner<N, P - N>().setZero();
+      }
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < M; ++k) Jt(i, k) = p.J(k, i);
+      lower(i) = p.lower(i);
+      upper(i) = p.upper(i);
+      x(i) = x_(i);
+      if (Diag) hdiag(i) = p.H(i, i);
+    }
+    if constexpr (!Diag)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) Hfull(i, j) = p.H(i, j);
   }
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < M; ++k) Jt(i, k) = p.J(k, i);
-    lower(i) = p.lower(i);
-    upper(i) = p.upper(i);
-    x(i) = x_(i);
-    if (Diag) hdiag(i) = p.H(i, i);
-  }
-  if constexpr (!Diag)
-    for (int j = 0; j < np; ++j)
-      for (int i = 0; i < np; ++i) Hfull(i, j) = i < n && j < n ? p.H(i, j) : 0.0;
   const Task rdot = p.rdot;
   Task y = y_;
   const double h = p.dt, g = params_.gamma, B = params_.dual_bound;
@@ -121,12 +145,10 @@ bool QpPdnn::integrate_h(const Problem& p, JointVec& qdot) {
       y += (h / 6.0) * (dy + 2.0 * k2y + 2.0 * k3y + k4y);
     }
   }
-  double probe = 0.0;  // stays 0 unless the state is NaN or ±∞
-  for (int i = 0; i < n; ++i) {
-    x_(i) = x(i);
-    probe += x(i) * 0.0;
-  }
-  for (int k = 0; k < M; ++k) probe += y(k) * 0.0;
+  // stays 0 unless the state is NaN or ±∞ (the padding stays 0)
+  const double probe = (x * 0.0).sum() + (y * 0.0).sum();
+  if constexpr (N != Eigen::Dynamic) x_.template head<N>() = x.template head<N>();
+  else x_ = x;
   y_ = y;
   if (!(probe == 0.0)) return false;
   qdot.resize(n);
