@@ -3,6 +3,7 @@
 
 Usage: cost_gate.py --build-dir DIR [--ikbench PATH] [--baseline FILE] [--record] [--jobs N]
                     [--steps N] [--reps R] [--tolerance 0.03] [--full qp-pdnn,qp-exact,dls]
+                    [--qp-sets infeasible]
 
 For every solver that `ikbench list --json` names (case SOLVER: solve() alone) and for the full control
 step of a few (case full:SOLVER: kinematics + Jacobian + ṙ + ξ± + solve), runs
@@ -10,7 +11,15 @@ step of a few (case full:SOLVER: kinematics + Jacobian + ṙ + ξ± + solve), ru
 which records N figure-eight control steps with dls first (not counted) and then counts the
 instructions (Ir) of N·R solver steps only (CALLGRIND_START/STOP_INSTRUMENTATION in ikb_cost).
 Ir/step is compared with the baseline: more than +tolerance is a FAIL (exit 1), less than
-−tolerance is reported as "faster, re-record" (passes). Cases without a baseline are listed as
+−tolerance is reported as "faster, re-record" (passes).
+
+The tail: for each QP set of --qp-sets (bench/micro/qp_sets.hpp, built as for BM_QpSet) the case
+qp-set:SET runs qp-exact on the set's N problems with one callgrind dump per problem
+(--combine-dumps=yes), and the gate reads the instructions of each solve: the median, p99 and
+maximum are printed, and a p99 above TAIL_LIMIT (2.5) × the median is a FAIL, whatever the
+baseline. Beside it the wall-time p99 / median of BM_QpSet/SET is printed when BUILD_DIR/bin/ikb_micro
+exists (one short run after the counts; not gated: times move with the machine's load).
+Cases without a baseline are listed as
 "new" (pass; re-record). The counts depend on the compiler and its flags: when the compiler
 version or the build type differs from the baseline's, the gate prints why and skips (exit 77,
 ctest's SKIP_RETURN_CODE); so it does when valgrind is missing. --record writes the baseline
@@ -30,6 +39,9 @@ import time
 SKIP = 77
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_FULL = "qp-pdnn,qp-exact,dls,kdl-wdls"
+DEFAULT_QP_SETS = "infeasible"
+TAIL_LIMIT = 2.5  # p99 of the instructions per problem of a qp-set case ≤ TAIL_LIMIT × median
+TRIGGER = "ikb_cost problem"  # CALLGRIND_DUMP_STATS_AT's text in ikb_cost's qp-set cases
 
 
 def solvers_from(ikbench):
@@ -40,16 +52,44 @@ def solvers_from(ikbench):
     return names
 
 
+def quantile(sorted_values, q):
+    """The same order statistic as BM_QpSet's (bench/micro/qp_bench.cpp)."""
+    return sorted_values[int(q * (len(sorted_values) - 1))]
+
+
+def per_problem(out_file):
+    """Ir of each part dumped by CALLGRIND_DUMP_STATS_AT(TRIGGER), in order (one file, combined dumps)."""
+    costs, desc = [], ""
+    with open(out_file, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("desc: Trigger:"):
+                desc = line
+            elif line.startswith("totals:") and TRIGGER in desc:
+                costs.append(int(line.split()[1]))
+                desc = ""
+    return costs
+
+
 def run_case(ikb_cost, case, steps, reps, tmp):
     out_file = os.path.join(tmp, "callgrind." + case.replace(":", "_") + ".out")
-    cmd = ["valgrind", "--tool=callgrind", "--instr-atstart=no", f"--callgrind-out-file={out_file}",
-           ikb_cost, "--steps", str(steps), "--reps", str(reps), case]
+    qp_set = case.startswith("qp-set:")
+    cmd = ["valgrind", "--tool=callgrind", "--instr-atstart=no", f"--callgrind-out-file={out_file}"] \
+        + (["--combine-dumps=yes"] if qp_set else []) \
+        + [ikb_cost, "--steps", str(steps), "--reps", str(reps), case]
     t0 = time.monotonic()
     p = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.monotonic() - t0
     if p.returncode != 0:
         raise RuntimeError(f"{case}: exit {p.returncode}\n{' '.join(cmd)}\n{p.stderr[-2000:]}")
     info = json.loads(p.stdout.strip().splitlines()[-1])
+    if qp_set:
+        costs = per_problem(out_file)
+        if len(costs) != info["steps"]:
+            raise RuntimeError(f"{case}: {len(costs)} per-problem dumps in {out_file}, {info['steps']} problems")
+        s = sorted(costs)
+        return {"ir_total": sum(costs), "steps": len(costs), "ir_per_step": sum(costs) / len(costs),
+                "non_ok": info["non_ok"], "wall_s": wall,
+                "tail": {"median": quantile(s, 0.5), "p99": quantile(s, 0.99), "max": s[-1]}}
     total = None
     with open(out_file, encoding="utf-8") as f:
         for line in f:
@@ -59,6 +99,39 @@ def run_case(ikb_cost, case, steps, reps, tmp):
         raise RuntimeError(f"{case}: no totals in {out_file}")
     return {"ir_total": total, "steps": info["steps"], "ir_per_step": total / info["steps"],
             "non_ok": info["non_ok"], "wall_s": wall}
+
+
+def wall_tail(build_dir, qp_set):
+    """BM_QpSet/SET's wall-time median and p99 (ns) from one short ikb_micro run, or a reason why not."""
+    ikb_micro = os.path.join(build_dir, "bin", "ikb_micro")
+    if not os.access(ikb_micro, os.X_OK):
+        return "no ikb_micro in this build"
+    p = subprocess.run([ikb_micro, f"--benchmark_filter=^BM_QpSet/{qp_set}$", "--benchmark_min_time=0.1",
+                        "--benchmark_format=json"], capture_output=True, text=True)
+    try:
+        b = json.loads(p.stdout)["benchmarks"][0]
+        return (b["med_ns"], b["p99_ns"])
+    except (ValueError, KeyError, IndexError):
+        return f"ikb_micro exit {p.returncode}"
+
+
+def print_tails(qp_sets, results, wall_tails):
+    """Prints each qp-set case's per-problem tail beside BM_QpSet's; returns the cases over TAIL_LIMIT."""
+    failed = []
+    for s in qp_sets:
+        c = "qp-set:" + s
+        t = results[c]["tail"]
+        ratio = t["p99"] / t["median"]
+        ok = ratio <= TAIL_LIMIT
+        if not ok:
+            failed.append(c)
+        w = wall_tails.get(s)
+        wall = (f"wall time (BM_QpSet/{s}, not gated): median {w[0]:.0f} ns, p99 {w[1]:.0f} ns = "
+                f"{w[1] / w[0]:.2f} x median" if isinstance(w, tuple) else f"wall time: not measured ({w})")
+        print(f"cost_gate: tail of {c}: Ir per problem median {t['median']}, p99 {t['p99']} = {ratio:.2f} x median "
+              f"(limit {TAIL_LIMIT} x: {'ok' if ok else 'FAIL'}), max {t['max']} = {t['max'] / t['median']:.2f} x; "
+              + wall)
+    return failed
 
 
 def main():
@@ -72,6 +145,8 @@ def main():
     ap.add_argument("--reps", type=int, help="replays of the sequence (default: the baseline's, else 1)")
     ap.add_argument("--tolerance", type=float, help="relative (default: the baseline's, else 0.03)")
     ap.add_argument("--full", default=DEFAULT_FULL, help="solvers measured as full:SOLVER too")
+    ap.add_argument("--qp-sets", default=DEFAULT_QP_SETS,
+                    help="QP sets whose per-problem tail is checked (case qp-set:SET, qp-exact)")
     args = ap.parse_args()
 
     ikb_cost = os.path.join(args.build_dir, "bin", "ikb_cost")
@@ -117,6 +192,8 @@ def main():
 
     solvers = solvers_from(ikbench)
     cases = solvers + ["full:" + s for s in args.full.split(",") if s and s in solvers]
+    qp_sets = [s for s in args.qp_sets.split(",") if s] if "qp-exact" in solvers else []
+    cases += ["qp-set:" + s for s in qp_sets]
     t0 = time.monotonic()
     results, errors = {}, []
     with tempfile.TemporaryDirectory(prefix="ikb_cost.") as tmp, \
@@ -132,6 +209,7 @@ def main():
         print(f"cost_gate: ERROR {e}")
     if errors:
         return 1
+    wall_tails = {s: wall_tail(args.build_dir, s) for s in qp_sets}
 
     if args.record:
         out = {
@@ -148,7 +226,8 @@ def main():
                         "or build type makes the gate skip",
             },
             "cases": {c: {"ir_per_step": round(results[c]["ir_per_step"], 3),
-                          "ir_total": results[c]["ir_total"], "non_ok": results[c]["non_ok"]}
+                          "ir_total": results[c]["ir_total"], "non_ok": results[c]["non_ok"],
+                          **({"tail": results[c]["tail"]} if "tail" in results[c] else {})}
                       for c in cases},
         }
         os.makedirs(os.path.dirname(os.path.abspath(args.baseline)), exist_ok=True)
@@ -160,6 +239,9 @@ def main():
         print(f"{'case':<22} {'Ir/step':>12} {'non-ok':>7}")
         for c in cases:
             print(f"{c:<22} {results[c]['ir_per_step']:>12.1f} {results[c]['non_ok']:>7}")
+        tail_failed = print_tails(qp_sets, results, wall_tails)
+        if tail_failed:
+            print(f"cost_gate: note: recorded with the tail above the limit: {', '.join(tail_failed)}")
         print(f"cost_gate: recorded {len(cases)} cases ({steps}x{reps} steps, {build['compiler']}, "
               f"{build['build_type']}) to {args.baseline} in {wall:.0f} s")
         return 0
@@ -178,8 +260,8 @@ def main():
             new.append(c)
             print(f"{c:<22} {'-':>17} {cur:>12.1f} {'':>8}  new: no baseline (re-record)")
             continue
-        b_ir = b["ir_total"] / (base["meta"]["steps"] * base["meta"]["reps"]) if "ir_total" in b \
-            else b["ir_per_step"]
+        b_ir = b["ir_total"] / (base["meta"]["steps"] * base["meta"]["reps"]) \
+            if "ir_total" in b and "tail" not in b else b["ir_per_step"]  # qp-set cases: one replay
         change = cur / b_ir - 1
         if change > tol:
             verdict = f"FAIL: slower by more than {tol:.0%}"
@@ -190,6 +272,7 @@ def main():
         else:
             verdict = "ok"
         print(f"{c:<22} {b_ir:>17.1f} {cur:>12.1f} {change:>+8.2%}  {verdict}")
+    failed += print_tails(qp_sets, results, wall_tails)
     gone = [c for c in bcases if c not in results]
     if gone:
         print(f"cost_gate: note: in the baseline but not measured: {', '.join(gone)}")

@@ -4,7 +4,7 @@
 # `valgrind --tool=callgrind --instr-atstart=no` counts the solver steps only.
 # scripts/cost_gate.py runs it; baselines in bench/baselines/cost.json.
 add_executable(ikb_cost cost_main.cpp)
-target_link_libraries(ikb_cost PRIVATE ikb::micro_recorder ikb::runner ikb::sim ikb::solvers ikb::options nlohmann_json::nlohmann_json)
+target_link_libraries(ikb_cost PRIVATE ikb::micro_recorder ikb::qp_sets ikb::runner ikb::sim ikb::solvers ikb::options nlohmann_json::nlohmann_json)
 # What the baseline depends on, printed by `ikb_cost --info` (compiler version, build type, flags).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _ikb_cost_bt)
 target_compile_definitions(ikb_cost PRIVATE IKB_SOURCE_DIR="${IKB_SOURCE_DIR}"

@@ -1,6 +1,6 @@
 // ikb_cost — the workload of the deterministic cost gate (issue 5, scripts/cost_gate.py).
 //
-//   ikb_cost [--steps N] [--reps R] [--scenario FILE] CASE     CASE = SOLVER | full:SOLVER
+//   ikb_cost [--steps N] [--reps R] [--scenario FILE] CASE     CASE = SOLVER | full:SOLVER | qp-set:SET
 //   ikb_cost --info
 //
 // Loads the scenario (default scenarios/figure8.yaml), records N (default 2000) consecutive
@@ -9,6 +9,11 @@
 //   SOLVER       solver.solve() alone on each recorded Problem (as BM_SolverStep)
 //   full:SOLVER  the runner's StepBuilder (kinematics, Jacobian, ṙ of eq. 30, ξ± of eq. 10) +
 //                solve (as BM_FullControlStep)
+//   qp-set:SET   qp-exact's solve() on each problem of the QP set SET of bench/micro/qp_sets.hpp
+//                (N problems, built as for BM_QpSet; --scenario is not used), one replay in order
+//                after reset(), each solve between CALLGRIND_ZERO_STATS and CALLGRIND_DUMP_STATS_AT:
+//                one dump per problem, its instructions alone (run with --combine-dumps=yes to
+//                get them as the parts of one file; scripts/cost_gate.py reads their tail)
 // The solver is reset() once before the first replay and carries its state over the wraps.
 // Before the measured region one step of a separate solver instance is run (lazy symbol binding,
 // first-touch work), so the count is the steps alone. Run it under
@@ -24,12 +29,15 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #if defined(IKB_HAVE_CALLGRIND)
 #include <valgrind/callgrind.h>
 #else
 #define CALLGRIND_START_INSTRUMENTATION
 #define CALLGRIND_STOP_INSTRUMENTATION
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_DUMP_STATS_AT(what)
 #endif
 
 #include "ikb/sim/model_cache.hpp"
@@ -37,6 +45,7 @@
 #include "ikb/runner/scenario.hpp"
 #include "ikb/sim/robot_data.hpp"
 #include "problem_recorder.hpp"
+#include "qp_sets.hpp"
 
 #ifndef IKB_SOURCE_DIR
 #error "IKB_SOURCE_DIR must be defined by the build"
@@ -51,9 +60,39 @@
 namespace {
 
 int usage() {
-  std::cerr << "usage: ikb_cost [--steps N] [--reps R] [--scenario FILE] SOLVER|full:SOLVER\n"
+  std::cerr << "usage: ikb_cost [--steps N] [--reps R] [--scenario FILE] SOLVER|full:SOLVER|qp-set:SET\n"
                "       ikb_cost --info\n";
   return 2;
+}
+
+// qp-set:SET: one callgrind dump per problem (see the top of the file).
+int qp_set_case(const std::string& which, const std::string& set_name, int steps) {
+  using namespace ikb;
+  const std::vector<micro::QpSet> sets = micro::build_qp_sets(IKB_SOURCE_DIR, steps, {set_name});
+  if (sets.empty()) {
+    std::cerr << "ikb_cost: no QP set " << set_name << " (bench/micro/qp_sets.hpp)\n";
+    return 2;
+  }
+  const std::vector<Problem>& ps = sets.front().problems;
+  JointVec qdot = JointVec::Zero(ps.front().dof());
+  QpExact warm;  // binds symbols, touches memory; not measured
+  warm.solve(ps.front(), qdot);
+  QpExact solver;
+  long long non_ok = 0;
+  double checksum = 0;
+  CALLGRIND_START_INSTRUMENTATION;
+  for (const Problem& p : ps) {
+    CALLGRIND_ZERO_STATS;
+    const StepResult r = solver.solve(p, qdot);
+    CALLGRIND_DUMP_STATS_AT("ikb_cost problem");
+    non_ok += r.status != Status::ok;
+    checksum += qdot.cwiseAbs().sum();
+  }
+  CALLGRIND_STOP_INSTRUMENTATION;
+  const nlohmann::ordered_json j{{"case", which}, {"steps", static_cast<long long>(ps.size())}, {"non_ok", non_ok},
+                                 {"checksum", checksum}};
+  std::printf("%s\n", j.dump().c_str());
+  return std::isfinite(checksum) ? 0 : 1;
 }
 
 }  // namespace
@@ -97,6 +136,14 @@ int main(int argc, char** argv) {
     }
   }
   if (which.empty()) return usage();
+  if (which.rfind("qp-set:", 0) == 0) {
+    try {
+      return qp_set_case(which, which.substr(7), steps);
+    } catch (const std::exception& e) {
+      std::cerr << "ikb_cost: " << e.what() << "\n";
+      return 2;
+    }
+  }
   const bool full = which.rfind("full:", 0) == 0;
   const std::string name = full ? which.substr(5) : which;
 

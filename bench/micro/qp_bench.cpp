@@ -3,7 +3,7 @@
 // the same warm starts; Time/CPU is per iteration). Per problem, the fastest of the repetition's
 // passes (steady_clock around each solve, the clock's median overhead subtracted; the minimum
 // filters out preemption; on this VM the clock moves in ~10 ns steps); over the problems: mean_ns,
-// med_ns, p99_ns, p999_ns, tail (p999_ns / med_ns); non_ok (share of the steps not Status::ok);
+// med_ns, p99_ns, p99_med (p99_ns / med_ns), p999_ns, tail (p999_ns / med_ns); non_ok (share of the steps not Status::ok);
 // and, from an untimed pass before: kkt (largest KKT residual of eqs. 5, 6, 9 over the ok steps),
 // kkt_fit (the same over the infeasible steps for the compromise's QP, ṙ replaced by the fit Jθ̇),
 // solves (mean subproblem solves per step), max_iter (share of steps that ran out of active-set
@@ -105,6 +105,7 @@ void BM_QpSet(benchmark::State& state, const std::string& source_dir, const std:
   const double med = quantile(now.best, 0.5);
   state.counters["med_ns"] = med;
   state.counters["p99_ns"] = quantile(now.best, 0.99);
+  state.counters["p99_med"] = state.counters["p99_ns"] / med;  // beside the cost gate's count-based tail
   state.counters["p999_ns"] = quantile(now.best, 0.999);
   state.counters["tail"] = state.counters["p999_ns"] / med;
   state.counters["non_ok"] = static_cast<double>(now.non_ok) / static_cast<double>(now.steps);

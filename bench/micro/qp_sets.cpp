@@ -1,5 +1,6 @@
 #include "qp_sets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -82,23 +83,30 @@ std::vector<Problem> shuffled(std::vector<Problem> ps) {
 
 }  // namespace
 
-std::vector<QpSet> build_qp_sets(const std::string& source_dir, int steps) {
+std::vector<QpSet> build_qp_sets(const std::string& source_dir, int steps, const std::vector<std::string>& only) {
+  const auto wanted = [&](const std::string& set) {
+    return only.empty() || std::find(only.begin(), only.end(), set) != only.end();
+  };
   std::vector<QpSet> sets;
   const std::string dir = source_dir + "/scenarios/";
   for (const auto& [name, file, joint] : {std::tuple{"paper", "figure8.yaml", -1},
                                           std::tuple{"mass", "figure8_mass.yaml", -1},
                                           std::tuple{"pose", "figure8_pose.yaml", kPoseTightJoint}}) {
+    const std::string plain_name = name, tight_name = plain_name + "-tight", shuffled_name = plain_name + "-shuffled";
+    const bool infeasible = plain_name == "paper" && wanted("infeasible");
+    const bool tight = wanted(tight_name) || wanted(shuffled_name);
+    if (!infeasible && !tight && !wanted(plain_name)) continue;
     std::vector<Problem> plain = record(dir + file, steps);
-    const double c = tight_scale(plain, joint);
-    std::vector<Problem> tight = scaled(plain, c, joint);
-    if (std::string(name) == "paper") {
+    if (infeasible) {
       std::vector<Problem> inf = scaled(plain, kInfeasibleScale);
       if (shares(inf).infeasible < 1.0) throw std::runtime_error("qp sets: infeasible set has feasible steps");
       sets.push_back({"infeasible", std::move(inf), kInfeasibleScale});
     }
-    sets.push_back({name, std::move(plain), 1.0});
-    sets.push_back({std::string(name) + "-shuffled", shuffled(tight), c});
-    sets.push_back({std::string(name) + "-tight", std::move(tight), c});
+    const double c = tight ? tight_scale(plain, joint) : 1.0;
+    std::vector<Problem> tight_set = tight ? scaled(plain, c, joint) : std::vector<Problem>{};
+    if (wanted(plain_name)) sets.push_back({plain_name, std::move(plain), 1.0});
+    if (wanted(shuffled_name)) sets.push_back({shuffled_name, shuffled(tight_set), c});
+    if (wanted(tight_name)) sets.push_back({tight_name, std::move(tight_set), c});
   }
   return sets;
 }

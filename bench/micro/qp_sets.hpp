@@ -28,8 +28,10 @@ struct QpSet {
   double scale = 1.0;  // factor applied to ξ± (1 for the plain sets)
 };
 
-// The ten sets above; `steps` problems each.
-std::vector<QpSet> build_qp_sets(const std::string& source_dir, int steps = 2000);
+// The ten sets above, or those named in `only` (the scenarios the others need are not recorded);
+// `steps` problems each. Shared by BM_QpSet (qp_bench.cpp) and ikb_cost's qp-set cases.
+std::vector<QpSet> build_qp_sets(const std::string& source_dir, int steps = 2000,
+                                 const std::vector<std::string>& only = {});
 
 // BM_QpSet/<set> (qp_bench.cpp).
 void register_qp_set_benchmarks(const std::string& source_dir);
