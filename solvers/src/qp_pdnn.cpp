@@ -4,6 +4,9 @@
 #include <bit>
 #include <cstdint>
 #include <memory>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "ikb/solvers/solver_entry.hpp"
 
@@ -90,14 +93,25 @@ __attribute__((flatten)) bool QpPdnn::integrate_h(const Problem& p, JointVec& qd
   if constexpr (N != Eigen::Dynamic) {  // fixed-size copies: unrolled, vectorised where contiguous
     using Col = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
     using Sq = Eigen::Map<const Eigen::Matrix<double, N, N>>;
+#if defined(__SSE2__)
+    // Jᵀ a pair of joints at a time, each packet made from two loads and stored whole, so that the
+    // loop's packet loads are forwarded from the stores (scalar stores would stall them)
+    const double* J = p.J.data();  // column-major m × n, leading dimension M
+    for (int k = 0; k < M; ++k) {
+      for (int i = 0; i + 1 < N; i += 2)
+        _mm_store_pd(&Jt(i, k), _mm_loadh_pd(_mm_load_sd(J + i * M + k), J + (i + 1) * M + k));
+      if constexpr (N % 2 == 1) _mm_store_pd(&Jt(N - 1, k), _mm_load_sd(J + (N - 1) * M + k));
+    }
+#else
     Jt.template topRows<N>() = Eigen::Map<const Eigen::Matrix<double, M, N>>(p.J.data()).transpose();
+    Jt.template bottomRows<P - N>().setZero();
+#endif
     lower.template head<N>() = Col(p.lower.data());
     upper.template head<N>() = Col(p.upper.data());
     x.template head<N>() = Col(x_.data());
     if constexpr (Diag) hdiag.template head<N>() = Sq(p.H.data()).diagonal();
     else Hfull.template topLeftCorner<N, N>() = Sq(p.H.data());
-    if constexpr (P > N) {  // the padding
-      Jt.template bottomRows<P - N>().setZero();
+    if constexpr (P > N) {  // the padding (of Jᵀ: above)
       lower.template tail<P - N>().setZero();
       upper.template tail<P - N>().setZero();
       x.template tail<P - N>().setZero();
