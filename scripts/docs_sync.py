@@ -76,12 +76,17 @@ def cell(text):
     return text.replace("|", "\\|")
 
 
+def params_text(params):
+    """A solver's parameters as "`key` = default unit, ..." ("required" where there is no default)."""
+    return ", ".join(f"`{p['key']}` = {p['default'] or 'required'}" + (f" {p['unit']}" if p["unit"] else "")
+                     for p in params) or "none"
+
+
 def solvers_table(catalog):
     rows = ["| solver | bounds ξ± | task | what it is | parameters (`solver_params.<section>`) |",
             "|---|---|---|---|---|"]
     for s in catalog["solvers"]:
-        params = ", ".join(f"`{p['key']}` = {p['default'] or 'required'}" + (f" {p['unit']}" if p["unit"] else "")
-                           for p in s["params"]) or "none"
+        params = params_text(s["params"])
         bounds = "honoured" if s["takes_bounds"] else "clamped after"
         qp = ", solves the QP" if s["solves_qp"] else ""
         rows.append(f"| `{s['name']}` | {bounds} | {s['task']}{qp} | {cell(s['description'])} | "
@@ -92,8 +97,7 @@ def solvers_table(catalog):
 def position_table(catalog):
     rows = ["| solver | what it is | parameters |", "|---|---|---|"]
     for s in catalog["position_solvers"]:
-        params = ", ".join(f"`{p['key']}` = {p['default'] or 'required'}" + (f" {p['unit']}" if p["unit"] else "")
-                           for p in s["params"]) or "none"
+        params = params_text(s["params"])
         rows.append(f"| `{s['name']}` | {cell(s['description'])} | {s['section']}: {cell(params)} |")
     return "\n".join(rows) + "\n"
 
@@ -129,8 +133,10 @@ def render(what, catalog, page):
     return makers[what](catalog).replace("{up}", up)
 
 
-def pages():
-    return [os.path.join(ROOT, "README.md")] + sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
+def pages(only=None):
+    """README.md and docs/*.md (or those of them named, relative to the repository, in only)."""
+    every = [os.path.join(ROOT, "README.md")] + sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
+    return [p for p in every if not only or os.path.relpath(p, ROOT) in only]
 
 
 def main():

@@ -14,7 +14,6 @@
     /usr/bin/python3 tests/docs_test.py --build-dir build/release [--long] [--page README.md]
 """
 import argparse
-import glob
 import os
 import re
 import shutil
@@ -24,6 +23,9 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from docs_sync import pages  # noqa: E402  (README.md and docs/*.md: the pages both check)
+
 FENCE = re.compile(r"^```")
 # what a reader pastes: ikbench itself, the scripts, and the file set-up lines the pages use
 RUNNABLE = ("ikbench ", "bash scripts/", "/usr/bin/python3 scripts/", "mkdir ", "printf ", "cp ")
@@ -36,11 +38,6 @@ FORBIDDEN = [
     (re.compile(r"\bissues? \d+|\bissue #?\d+|(?<![\w&])#\d+\b", re.I), "an issue number"),
     (re.compile(r"\b(this|the) (session|VM)\b|\bworktree\b", re.I), "words about how it was developed"),
 ]
-
-
-def pages(only):
-    all_pages = [os.path.join(ROOT, "README.md")] + sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
-    return [p for p in all_pages if not only or os.path.relpath(p, ROOT) in only]
 
 
 def commands(text):
