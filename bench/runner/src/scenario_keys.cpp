@@ -140,14 +140,10 @@ std::string scenario_docs() {
 
 std::set<std::string> keys_read_by_loader(const std::string& path) {
   std::set<std::string> keys;
-  yaml_key_log() = &keys;
-  try {
+  {
+    const YamlKeyLogScope logging(keys);
     load_scenario(path);
-  } catch (...) {
-    yaml_key_log() = nullptr;
-    throw;
   }
-  yaml_key_log() = nullptr;
   return keys;
 }
 

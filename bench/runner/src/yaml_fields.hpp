@@ -22,6 +22,19 @@ inline std::set<std::string>*& yaml_key_log() {
   return log;
 }
 
+// Logs into `keys` for its lifetime (the thread's earlier log, if any, back when it ends, on a
+// throw as on a return).
+class YamlKeyLogScope {
+ public:
+  explicit YamlKeyLogScope(std::set<std::string>& keys) : previous_(yaml_key_log()) { yaml_key_log() = &keys; }
+  ~YamlKeyLogScope() { yaml_key_log() = previous_; }
+  YamlKeyLogScope(const YamlKeyLogScope&) = delete;
+  YamlKeyLogScope& operator=(const YamlKeyLogScope&) = delete;
+
+ private:
+  std::set<std::string>* previous_;
+};
+
 class YamlFields {
  public:
   // `prefix` is the dotted path of this mapping inside the file ("" at the top, "trajectory.").
