@@ -151,11 +151,11 @@ std::string link_list(const urdf::ModelInterface& model) {
 urdf::ModelInterfaceSharedPtr read_model(const std::string& file) {
   std::ifstream in(file);
   std::stringstream text;
-  if (!in || !(text << in.rdbuf())) throw InputError(file + ": cannot read the URDF file");
+  if (!in || !(text << in.rdbuf())) throw UrdfError(file, "cannot read the URDF file");
   std::string why;
   urdf::ModelInterfaceSharedPtr model = parse(text.str(), why);
   if (!model || !model->getRoot())
-    throw InputError(file + ": not a valid URDF: urdfdom says '" + (why.empty() ? "no root link" : why) +
+    throw UrdfError(file, "not a valid URDF: urdfdom says '" + (why.empty() ? "no root link" : why) +
                      "' (every revolute joint needs <limit lower= upper= effort= velocity=>)");
   return model;
 }
@@ -169,13 +169,13 @@ std::vector<urdf::JointConstSharedPtr> chain_joints(const urdf::ModelInterface& 
   std::vector<std::string> visited;
   for (urdf::LinkConstSharedPtr l = ee; l->name != base; l = model.getLink(l->parent_joint->parent_link_name)) {
     if (!l->parent_joint)
-      throw InputError(file + ": base_link: '" + base + "' is not above ee_link '" + spec.ee_link +
+      throw UrdfError(file, "base_link", "'" + base + "' is not above ee_link '" + spec.ee_link +
                        "' (the path from ee_link up to the root '" + model.getRoot()->name + "' does not pass it)");
     if (const auto again = std::find(visited.begin(), visited.end(), l->name); again != visited.end()) {
       const auto first = chain.begin() + (again - visited.begin());  // the joints from the link met twice round to it
       std::string cycle;
       for (auto j = first; j != chain.end(); ++j) cycle += (*j)->name + " <- ";
-      throw InputError(file + ": the joints form a cycle: " + cycle + (*first)->name + " (walking up from '" +
+      throw UrdfError(file, "the joints form a cycle: " + cycle + (*first)->name + " (walking up from '" +
                        spec.ee_link + "')");
     }
     visited.push_back(l->name);
@@ -191,16 +191,16 @@ void check_chain(const std::vector<urdf::JointConstSharedPtr>& chain, const std:
   const std::string& file = spec.urdf;
   for (const auto& j : chain) {
     if (j->mimic)
-      throw InputError(file + ": joint '" + j->name + "' mimics '" + j->mimic->joint_name +
+      throw UrdfError(file, "joint '" + j->name + "' mimics '" + j->mimic->joint_name +
                        "' and lies on the chain '" + base + "' -> '" + spec.ee_link +
                        "': ikbench does not model coupled joints; choose an ee_link above it or make it fixed");
     if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::FIXED)
-      throw InputError(file + ": joint '" + j->name + "': type " + joint_type(j->type) +
+      throw UrdfError(file, "joint '" + j->name + "': type " + joint_type(j->type) +
                        " is not supported on the chain; it may hold revolute, continuous and fixed joints only");
     const auto& t = j->parent_to_joint_origin_transform.position;
     for (double v : {t.x, t.y, t.z})
       if (!std::isfinite(v) || std::abs(v) > 1000)
-        throw InputError(file + ": joint '" + j->name + "': origin xyz must be finite and within 1000 m, got " +
+        throw UrdfError(file, "joint '" + j->name + "': origin xyz must be finite and within 1000 m, got " +
                          num(v));
   }
 }
@@ -235,16 +235,16 @@ Body moving_body(const urdf::ModelInterface& model, const urdf::JointConstShared
   b.joint = j->name;
   b.in_parent = origin;
   b.axis = Vector3d(j->axis.x, j->axis.y, j->axis.z);
-  if (!(b.axis.norm() > 1e-12)) throw InputError(file + ": joint '" + j->name + "': axis must be a non-zero vector");
+  if (!(b.axis.norm() > 1e-12)) throw UrdfError(file, "joint '" + j->name + "': axis must be a non-zero vector");
   b.axis.normalize();
   b.limited = j->type == urdf::Joint::REVOLUTE;
   if (b.limited && (!j->limits || !(j->limits->lower < j->limits->upper)))
-    throw InputError(file + ": joint '" + j->name + "': limit: lower must be < upper (rad)");
+    throw UrdfError(file, "joint '" + j->name + "': limit: lower must be < upper (rad)");
   if (!j->limits)
-    throw InputError(file + ": joint '" + j->name + "': continuous joint needs <limit velocity=> (rad/s): the "
+    throw UrdfError(file, "joint '" + j->name + "': continuous joint needs <limit velocity=> (rad/s): the "
                      "velocity bounds of eq. 10 use it");
   if (!(j->limits->velocity > 0))
-    throw InputError(file + ": joint '" + j->name + "': limit: velocity must be > 0 (rad/s), got " +
+    throw UrdfError(file, "joint '" + j->name + "': limit: velocity must be > 0 (rad/s), got " +
                      num(j->limits->velocity));
   b.lower = b.limited ? j->limits->lower : -INFINITY;
   b.upper = b.limited ? j->limits->upper : INFINITY;
@@ -342,13 +342,13 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
     }
   } cut{*model};
   const urdf::LinkConstSharedPtr ee = model->getLink(spec.ee_link);
-  if (!ee) throw InputError(file + ": ee_link: link '" + spec.ee_link + "' not in the URDF; links: " + link_list(*model));
+  if (!ee) throw UrdfError(file, "ee_link", "link '" + spec.ee_link + "' not in the URDF; links: " + link_list(*model));
   const std::string base = spec.base_link.empty() ? model->getRoot()->name : spec.base_link;
   if (!model->getLink(base))
-    throw InputError(file + ": base_link: link '" + base + "' not in the URDF; links: " + link_list(*model));
+    throw UrdfError(file, "base_link", "link '" + base + "' not in the URDF; links: " + link_list(*model));
   for (int k = 0; k < 3; ++k)
     if (!std::isfinite(spec.ee_offset(k)) || std::abs(spec.ee_offset(k)) > 100)
-      throw InputError(file + ": ee_offset[" + std::to_string(k) + "]: must be finite and within 100 m, got " +
+      throw UrdfError(file, "ee_offset[" + std::to_string(k) + "]: must be finite and within 100 m, got " +
                        num(spec.ee_offset(k)));
 
   UrdfArm arm;
@@ -373,7 +373,7 @@ UrdfArm read_urdf_arm(const UrdfRobotSpec& spec) {
   }
   const int n = static_cast<int>(bodies.size());
   if (n < kMinDof || n > kMaxDof)
-    throw InputError(file + ": the chain '" + arm.root_link + "' -> '" + spec.ee_link + "' has " + std::to_string(n) +
+    throw UrdfError(file, "the chain '" + arm.root_link + "' -> '" + spec.ee_link + "' has " + std::to_string(n) +
                      " revolute joints; ikbench needs " + std::to_string(kMinDof) + " to " + std::to_string(kMaxDof));
   const Isometry3d site = since_body * Isometry3d(Eigen::Translation3d(spec.ee_offset));
   arm.mjcf = scene_text(model->getName(), bodies, site, arm.massless);

@@ -243,11 +243,15 @@ YAML::Node with_dotted(const YAML::Node& node, const std::string& path, const st
   return out;
 }
 
-Scenario load_from(const std::string& path, const YAML::Node& root);
+Scenario load_from(const std::string& path, const YAML::Node& root, const ScenarioShownAs* shown_as = nullptr);
 
 }  // namespace
 
 Scenario load_scenario(const std::string& path) { return load_from(path, load_scenario_yaml(path)); }
+
+Scenario load_scenario(const std::string& path, const ScenarioShownAs& shown_as) {
+  return load_from(path, load_scenario_yaml(path), &shown_as);
+}
 
 Scenario load_scenario_with(const std::string& path, const ScenarioOverrides& overrides) {
   return load_scenario_over(path, load_scenario_yaml(path), overrides);
@@ -330,7 +334,8 @@ Scenario load_scenario_over(const std::string& path, const YAML::Node& file_root
 namespace {
 
 // `robot:` (a URDF and its chain keys) or `model:` (an MJCF scene): the model key of `s` and, for a
-// URDF, its chain. Returns the key that named the robot, for messages about the model.
+// URDF, its chain (paths relative to the file at `path`). Returns the key that named the robot, for
+// messages about the model.
 const char* read_robot(YamlFields& f, const YAML::Node& root, const std::string& path, Scenario& s,
                        UrdfRobotSpec& urdf_robot) {
   std::string model, robot_urdf;
@@ -357,7 +362,7 @@ const char* read_robot(YamlFields& f, const YAML::Node& root, const std::string&
            "finite numbers within 100 m, the flange in ee_link's frame");
   urdf_robot.ee_offset = offset;
   f.string("base_link", urdf_robot.base_link);
-  if (f.has("fixed_joints")) read_fixed_joints(f, path, urdf_robot.fixed_joints);
+  if (f.has("fixed_joints")) read_fixed_joints(f, f.file(), urdf_robot.fixed_joints);
   s.model = urdf_model_key(urdf_robot);
   s.urdf = urdf_robot.urdf;
   s.ee_link = urdf_robot.ee_link;
@@ -481,11 +486,16 @@ void read_solvers(YamlFields& f, const std::string& path, Scenario& s) {
   }
 }
 
-Scenario load_from(const std::string& path, const YAML::Node& root) {
+// `path` is the file (its folder resolves the relative paths); messages name `file`: `path` with
+// line numbers, or what `shown_as` gives.
+Scenario load_from(const std::string& path, const YAML::Node& file_root, const ScenarioShownAs* shown_as) {
+  const std::string& file = shown_as ? shown_as->file : path;
+  const YAML::Node root = shown_as ? unmarked(file_root) : file_root;
   Scenario s;
-  s.file = path;
+  s.file = file;
   s.name = fs::path(path).stem().string();
-  YamlFields f(root, path, "");
+  YamlFields f(root, file, "");
+  if (shown_as) f.name_keys(shown_as->keys);
   f.string("name", s.name);
   if (f.has("name") && !is_plain_name(s.name))
     f.fail(f.child("name"), "name", "must be a plain file name (letters, digits, '.', '_', '-', not starting with "
@@ -496,6 +506,12 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   const auto robot = [&] {
     try {
       return shared_model(s.model);
+    } catch (const UrdfError& e) {
+      // about ee_link or base_link: said where the key is given; a file shown as the robot itself
+      // (a ROBOT argument) says the URDF's error as its own
+      if (!e.key().empty()) f.fail(f.has(e.key()) ? f.child(e.key()) : f.child(model_key), e.key(), e.detail());
+      if (shown_as) throw InputError(file + ": " + e.detail());
+      f.fail(f.child(model_key), model_key, e.what());
     } catch (const InputError& e) {
       f.fail(f.child(model_key), model_key, e.what());
     }
@@ -516,19 +532,19 @@ Scenario load_from(const std::string& path, const YAML::Node& root) {
   s.seed = static_cast<std::uint64_t>(seed);
   read_initial_posture(f, *robot, s);
   if (f.has("approach")) {
-    YamlFields a(f.child("approach"), path, "approach.");
+    YamlFields a(f.child("approach"), file, "approach.");
     a.number("duration", s.approach_duration, non_negative, "a finite number >= 0 (s)");
     a.finish();
   }
-  const YAML::Node orientation = read_trajectory(f, path, s);
+  const YAML::Node orientation = read_trajectory(f, file, s);
   f.number("tracking_gain", s.tracking_gain, non_negative, "a finite number >= 0 (1/s)");
   f.number("mu_p", s.mu_p, positive, "a finite number > 0 (1/s)");
   read_h(f, s);
-  read_task(f, path, orientation, s);
-  read_level(f, path, s);
-  read_mode(f, path, s);
+  read_task(f, file, orientation, s);
+  read_level(f, file, s);
+  read_mode(f, file, s);
   check_robot_modes(f, *robot, s);
-  read_solvers(f, path, s);
+  read_solvers(f, file, s);
   f.finish();
   if (!s.ee_link.empty()) {  // the KDL peers' chain: the URDF's root to ee_link, unless given
     ParamSet& kdl = s.solver_params.find("kdl")->second;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -131,8 +132,14 @@ class YamlFields {
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
     std::string where = file_;
     if (n.Mark().line >= 0) where += ":" + std::to_string(n.Mark().line + 1);
-    throw InputError(where + ": " + prefix_ + key + ": " + what);
+    const auto named = key_names_ ? key_names_->find(prefix_ + key) : std::map<std::string, std::string>::const_iterator();
+    throw InputError(where + ": " + (key_names_ && named != key_names_->end() ? named->second : prefix_ + key) + ": " +
+                     what);
   }
+
+  // Messages name these keys (dotted from the top of the file) so instead ("ee_link" ->
+  // "--ee-link": a file written from command-line options); `names` outlives this object.
+  void name_keys(const std::map<std::string, std::string>& names) { key_names_ = &names; }
 
   const std::string& prefix() const { return prefix_; }
   const std::string& file() const { return file_; }
@@ -157,6 +164,7 @@ class YamlFields {
   std::string file_;
   std::string prefix_;
   std::set<std::string> known_;
+  const std::map<std::string, std::string>* key_names_ = nullptr;
 };
 
 }  // namespace ikb

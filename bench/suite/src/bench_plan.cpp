@@ -1,7 +1,5 @@
 // The plan of `ikbench bench`: the placement, one scenario file per path and start posture, and
 // the sweep over them (bench.hpp).
-#include <cstring>
-
 #include "ikb/core/error.hpp"
 #include "ikb/runner/case_id.hpp"
 #include "ikb/runner/output.hpp"
@@ -33,19 +31,10 @@ void check_robot_fragment(const std::string& robot_fragment, const fs::path& dir
   fs::create_directories(probe.path() / "scenarios");
   const std::string file = (probe.path() / "scenarios" / "robot.yaml").string();
   write_file_atomic(file, robot_fragment);
-  try {
-    const Scenario robot = load_scenario(file);
-    shared_model(robot.model)->site_id(robot.site);
-  } catch (const InputError& e) {
-    // the scratch file is no file of the user's: name the robot and the option instead
-    std::string m = e.what();
-    if (m.rfind(file, 0) != 0) throw;
-    m.erase(0, m.find(": ", file.size()) + 2);  // the file and its line
-    if (m.rfind("robot: ", 0) == 0) m.erase(0, m.find(": ", 7) + 2);  // "robot: URDF: " (said below)
-    for (const auto& [key, option] : {std::pair{"ee_link: ", "--ee-link: "}, {"base_link: ", "--base-link: "}})
-      if (m.rfind(key, 0) == 0) m.replace(0, std::strlen(key), option);
-    throw InputError("ROBOT " + source + ": " + m);
-  }
+  // the scratch file is no file of the user's: messages name the robot and the options instead
+  const Scenario robot =
+      load_scenario(file, {.file = "ROBOT " + source, .keys = {{"ee_link", "--ee-link"}, {"base_link", "--base-link"}}});
+  shared_model(robot.model)->site_id(robot.site);
 }
 
 Placement place_in(const std::string& label, const std::string& robot_fragment, const fs::path& dir,

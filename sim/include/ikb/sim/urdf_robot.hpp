@@ -6,7 +6,10 @@
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "ikb/core/error.hpp"
 
 namespace ikb {
 
@@ -41,7 +44,23 @@ struct UrdfArm {
 // an axis is zero; a joint origin or ee_offset is not finite or beyond 1000 m (100 m); a
 // fixed_joints entry names no joint, a joint on the chain, a fixed one, or a value outside its
 // limits.
+// Those of the URDF and the chain are UrdfErrors: what is wrong apart from the file, and the spec's
+// key it is about (an unknown ee_link or base_link, or a base_link not above ee_link), for callers
+// that name the key where it was given.
 UrdfArm read_urdf_arm(const UrdfRobotSpec& spec);
+
+// what(): "<urdf>: <detail>", or "<urdf>: <key>: <detail>".
+class UrdfError : public InputError {
+ public:
+  UrdfError(const std::string& urdf, std::string detail) : InputError(urdf + ": " + detail), detail_(std::move(detail)) {}
+  UrdfError(const std::string& urdf, std::string key, std::string detail)
+      : InputError(urdf + ": " + key + ": " + detail), key_(std::move(key)), detail_(std::move(detail)) {}
+  const std::string& key() const { return key_; }        // "ee_link", "base_link" or ""
+  const std::string& detail() const { return detail_; }  // "link 'tool' not in the URDF; links: ..."
+
+ private:
+  std::string key_, detail_;
+};
 
 // The model-cache key of a URDF robot (`urdf:<file>|<ee_link>|<x> <y> <z>|<base_link>|<j>=<v>;...`),
 // and its inverse (false for any other key, e.g. an MJCF path).

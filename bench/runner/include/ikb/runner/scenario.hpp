@@ -114,6 +114,16 @@ struct Scenario {
 // values throw InputError with the file, the line, the field and the valid choices.
 Scenario load_scenario(const std::string& path);
 
+// How messages name a scenario file that is no file of the user's but one written from what the
+// user gave (`ikbench place ROBOT --ee-link LINK`): `file` in place of its path and line numbers
+// ("ROBOT arm.urdf"; an error of the URDF itself is said of it), and what gave a top-level key
+// ("ee_link" -> "--ee-link"; others as they are).
+struct ScenarioShownAs {
+  std::string file;
+  std::map<std::string, std::string> keys;
+};
+Scenario load_scenario(const std::string& path, const ScenarioShownAs& shown_as);
+
 // (dotted key, value as YAML text): "trajectory.k" = "0.2", "H" = "mass", "H" = "[1, 1, 1, 1, 1, 1, 1]".
 using ScenarioOverrides = std::vector<std::pair<std::string, std::string>>;
 
