@@ -93,9 +93,7 @@ class OverReach final : public MetricAccumulator {
     if ((beyond <= 0) != inside_) return;
     ++n_;
     sum_ += s.err;
-    const double v = w_ == max_beyond    ? beyond
-                     : w_ == speed_ratio ? s.dq->cwiseAbs().cwiseQuotient(c_.limits.velocity).maxCoeff()
-                                         : s.err;
+    const double v = w_ == max_beyond ? beyond : w_ == speed_ratio ? s.speed_ratio : s.err;
     max_ = std::max(max_, v);
   }
   double value() const override {
@@ -415,22 +413,7 @@ std::vector<MetricEntry> make_table() {
        .make = with<MaxOverMain>(+[](const StepSample& s) { return s.dq->norm(); })},
       {.key = "peak_joint_speed_ratio", .unit = "",
        .description = "peak over the rows of [0, T] and the joints of |θ̇ᵢ| / θ̇maxᵢ (the velocity limits)",
-       .make = [](const MetricContext& c) {
-         const JointVec inv = c.limits.velocity.cwiseInverse();
-         struct Peak final : MetricAccumulator {
-           JointVec inv;
-           double peak = 0;
-           bool any = false;
-           explicit Peak(const JointVec& v) : inv(v) {}
-           void add(const StepSample& s) override {
-             if (!main_phase(s)) return;
-             peak = std::max(peak, s.dq->cwiseAbs().cwiseProduct(inv).maxCoeff());
-             any = true;
-           }
-           double value() const override { return any ? peak : kNaN; }
-         };
-         return std::make_unique<Peak>(inv);
-       }},
+       .make = with<MaxOverMain>(+[](const StepSample& s) { return s.speed_ratio; })},
       {.key = "peak_joint_acceleration", .unit = "rad/s^2",
        .description = "peak ‖θ̈‖₂ over [0, T], θ̈ = (θ̇ᵢ − θ̇ᵢ₋₁)/Δt between consecutive rows of [0, T] (smoothness)",
        .make = with_context<PeakJointAcceleration>()},
@@ -539,7 +522,7 @@ std::size_t metric_index(const std::string& key) {
   throw std::out_of_range("unknown metric '" + key + "'");
 }
 
-MetricSet::MetricSet(const MetricContext& context) : reach_(context.reach) {
+MetricSet::MetricSet(const MetricContext& context) {
   for (const auto& m : metric_table()) accumulators_.push_back(m.make(context));
 }
 

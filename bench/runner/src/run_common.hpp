@@ -24,7 +24,8 @@ class RunRecorder {
   RunRecorder(const Scenario& sc, const RobotModel& model, const std::string& solver, long long steps,
               TraceMode trace = TraceMode::keep)
       : sc_(sc), solver_(solver), keep_(trace == TraceMode::keep),
-        metrics_(MetricContext{model.limits(), sc.dt, steps, model.reach()}), velocity_(model.limits().velocity) {
+        metrics_(MetricContext{model.limits(), sc.dt, steps, model.reach()}), velocity_(model.limits().velocity),
+        reach_(model.reach()) {
     trace_.resize(keep_ ? static_cast<std::size_t>(steps) : 1);
   }
 
@@ -103,6 +104,8 @@ class RunRecorder {
     s.ke_true = row.ke_true;
     s.err_rot = row.err_rot;
     s.servo = servo;
+    if (reach_.valid()) s.beyond = reach_.beyond(row.xd);
+    s.speed_ratio = row.dq.cwiseAbs().cwiseQuotient(velocity_).maxCoeff();
     metrics_.add(s);
     if (rows_ == 1) runaway_error_ = std::max(kRunawayError, 2 * row.err);
     return !ran_away(t, row.err, row.dq_cmd);  // the command runs away, held or not
@@ -200,6 +203,7 @@ class RunRecorder {
   Divergence divergence_;
   bool diverged_ = false;
   JointVec velocity_;            // θ̇maxᵢ
+  ArmReach reach_;               // for StepSample::beyond
   double runaway_error_ = INFINITY;  // max(kRunawayError, 2 × the first row's error)
   std::array<long long, kStatusCount> counts_{};
 };

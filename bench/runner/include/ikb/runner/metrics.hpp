@@ -85,9 +85,11 @@ struct StepSample {
   const ServoSample* servo = nullptr;  // dynamic mode only
   const Divergence* divergence = nullptr;  // the step that ended the run as diverged only
   const QuerySample* query = nullptr;      // a pose-reaching query (then recorded = false)
-  // How far r_d lies beyond the arm's reach (> 0: unreachable; ArmReach::beyond), computed once
-  // per step by MetricSet::add for every metric that splits the rows at the reach.
+  // Derived once per row where the sample is built, for every metric that needs them:
+  // how far r_d lies beyond the arm's reach (> 0: unreachable; ArmReach::beyond; 0 for a model
+  // without a reach), and the speed ratio maxᵢ |θ̇ᵢ| / θ̇maxᵢ of dq (the velocity limits).
   double beyond = 0;
+  double speed_ratio = 0;
 };
 
 struct MetricContext {
@@ -138,14 +140,12 @@ std::size_t metric_index(const std::string& key);
 class MetricSet {
  public:
   explicit MetricSet(const MetricContext& context);
-  void add(StepSample s) {
-    if (s.xd && reach_.valid()) s.beyond = reach_.beyond(*s.xd);
+  void add(const StepSample& s) {
     for (auto& a : accumulators_) a->add(s);
   }
   std::vector<double> values() const;
 
  private:
-  ArmReach reach_;
   std::vector<std::unique_ptr<MetricAccumulator>> accumulators_;
 };
 
