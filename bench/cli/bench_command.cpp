@@ -10,6 +10,7 @@
 
 #include "data_dir.hpp"
 #include "ikb/core/error.hpp"
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/publish.hpp"
 #include "ikb/runner/registry.hpp"

@@ -42,6 +42,7 @@
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/core/error.hpp"
 #include "ikb/render/render.hpp"
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/plugins.hpp"
 #include "ikb/runner/registry.hpp"

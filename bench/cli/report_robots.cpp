@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/place/placement.hpp"
 #include "ikb/sim/model_cache.hpp"
 #include "ikb/sim/robot_model.hpp"
@@ -131,7 +132,7 @@ std::vector<std::pair<std::string, std::string>> posture_sweep_files(const std::
     yaml += "  solver: [pinv, dls, rtk, qp-exact, qp-pdnn]\n";
     const std::string name = run.path + "_postures_" + run.robot;
     const fs::path file = folder / (name + ".yaml");
-    std::ofstream(file) << yaml;
+    write_file_atomic(file, yaml);
     out.emplace_back(name, file.string());
   }
   return out;

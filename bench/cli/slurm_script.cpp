@@ -13,6 +13,7 @@
 #include <string>
 
 #include "ikb/core/error.hpp"
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/sweep_dir.hpp"
 

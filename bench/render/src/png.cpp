@@ -2,8 +2,8 @@
 #include <zlib.h>
 
 #include <cstdint>
-#include <fstream>
 
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/core/error.hpp"
 #include "ikb/render/render.hpp"
 
@@ -67,12 +67,7 @@ std::string encode_png(const Image& image, int level) {
 }
 
 void write_png(const std::filesystem::path& file, const Image& image, int level) {
-  const std::string bytes = encode_png(image, level);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(file.string() + ": cannot open for writing");
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw InputError(file.string() + ": write failed (disk full?)");
+  write_file_atomic(file, encode_png(image, level));
 }
 
 }  // namespace ikb::render

@@ -5,10 +5,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <system_error>
 
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/core/error.hpp"
 #include "ikb/runner/metrics.hpp"
 
@@ -36,27 +36,6 @@ std::string trace_header(int n) {
   h += ",x,y,z,xd,yd,zd,err,ke,ke_true,err_rot";
   for (int i = 1; i <= n; ++i) h += ",cmd_dq" + std::to_string(i);
   return h;
-}
-
-void write_file_atomic(const fs::path& file, const std::string& content) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) io_error(file, "cannot open for writing");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      io_error(file, "write failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    io_error(file, "cannot rename into place: " + ec.message());
-  }
 }
 
 void write_trace_csv(const fs::path& file, const std::vector<TraceRow>& trace, int n) {

@@ -1,7 +1,7 @@
 #include "ikb/runner/publish.hpp"
 
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/runner/isolation.hpp"
-#include "ikb/runner/output.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -251,7 +251,7 @@ PublishedDir::PublishedDir(const fs::path& target, const std::string& what) {
     if (!fs::create_directory(tmp_, ec) || ec)
       refuse(target, "cannot create output folder " + tmp_.string() + (ec ? ": " + ec.message() : std::string()));
     slot_ = register_for_signals(tmp_);
-    std::ofstream(tmp_ / kOutputMarker) << "written by ikbench " << what << "; replaced whole by the next one\n";
+    write_file_atomic(tmp_ / kOutputMarker, "written by ikbench " + what + "; replaced whole by the next one\n");
   } catch (...) {
     release();
     throw;

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "ikb/core/error.hpp"
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/runner/output.hpp"
 
 namespace ikb {

@@ -2,6 +2,7 @@
 // the sweep over them (bench.hpp).
 #include "ikb/core/error.hpp"
 #include "ikb/runner/case_id.hpp"
+#include "ikb/core/atomic_file.hpp"
 #include "ikb/runner/output.hpp"
 #include "ikb/runner/publish.hpp"
 #include "ikb/runner/scenario.hpp"

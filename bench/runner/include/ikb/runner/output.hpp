@@ -20,7 +20,4 @@ std::string summary_json(const Summary& s);
 // DIR/<solver>/trace.csv (queries.csv for pose reaching) and DIR/<solver>/summary.json. Throws InputError if DIR is unwritable.
 void write_run(const std::filesystem::path& dir, const RunResult& run);
 
-// Writes `content` to `file` through `file`.tmp + rename; throws InputError on failure.
-void write_file_atomic(const std::filesystem::path& file, const std::string& content);
-
 }  // namespace ikb
