@@ -7,6 +7,7 @@
 
 #include "ikb/core/case_probe.hpp"
 #include "ikb/runner/metrics.hpp"
+#include "ikb/runner/progress.hpp"
 #include "ikb/runner/registry.hpp"
 #include "ikb/runner/run.hpp"
 #include "ikb/sim/model_chain.hpp"
@@ -39,8 +40,7 @@ std::vector<Frame> pose_reaching_targets(const Scenario& sc, const SerialChain& 
 
 RunResult run_pose_reaching(const Scenario& sc, const RobotModel& model, const std::string& solver_name,
                             TraceMode trace, bool progress) {
-  const auto began = PoseClock::now();
-  auto last_line = began;
+  Progress lines;  // a line every 5 s
   const PoseReachingSettings& pr = sc.pose_reaching;
   const SerialChain chain = sim::model_chain(model, model.site_id(sc.site));
   const JointLimits& limits = model.limits();
@@ -100,11 +100,10 @@ RunResult run_pose_reaching(const Scenario& sc, const RobotModel& model, const s
                                 s.orientation_error, finite ? theta : JointVec::Constant(n, NAN)});
     // the next query's `previous` seed: this answer if it is a posture within the limits
     previous = finite ? JointVec(theta.cwiseMax(limits.lower).cwiseMin(limits.upper)) : mid;
-    if (progress && PoseClock::now() - last_line > std::chrono::seconds(5)) {
-      last_line = PoseClock::now();
-      const double elapsed = std::chrono::duration<double>(last_line - began).count(), done = (i + 1.0) / pr.samples;
+    if (progress && lines.due()) {
+      const double elapsed = lines.elapsed(), done = (i + 1.0) / pr.samples;
       std::fprintf(stderr, "run %s: %d of %d queries (%.0f %%), %.0f s elapsed, ETA %.0f s\n", solver_name.c_str(),
-                   i + 1, pr.samples, 100 * done, elapsed, elapsed * (1 - done) / done);
+                   i + 1, pr.samples, 100 * done, elapsed, Progress::eta(elapsed, done));
     }
   }
 

@@ -22,6 +22,7 @@
 #include "ikb/core/version.hpp"
 #include "ikb/runner/case_id.hpp"
 #include "ikb/runner/output.hpp"
+#include "ikb/runner/progress.hpp"
 #include "ikb/runner/run_checks.hpp"
 #include "ikb/runner/sweep_dir.hpp"
 #include "ikb/runner/metrics.hpp"
@@ -49,42 +50,30 @@ std::string yaml_text(const YAML::Node& n) {
   return e.c_str();
 }
 
-class Progress {
- public:
-  // `total` cases to run now; `before` already done (skipped), counted in the totals shown.
-  Progress(std::size_t total, bool enabled, std::size_t before = 0)
-      : total_(total), before_(before), enabled_(enabled && total > 0), tty_(isatty(STDERR_FILENO) == 1),
-        start_(std::chrono::steady_clock::now()) {}
-
-  void done(std::size_t n) {
-    if (!enabled_) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(n) / elapsed : 0.0;
-    const double eta = elapsed / static_cast<double>(n) * static_cast<double>(total_ - n);
-    const std::size_t all = before_ + total_, shown = before_ + n;
-    if (tty_) {
-      constexpr int kWidth = 30;
-      const int fill = static_cast<int>(kWidth * shown / all);
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu cases, %.2f cases/s, %.1f s, ETA %.1f s ", std::string(fill, '#').c_str(),
-                   std::string(kWidth - fill, '.').c_str(), shown, all, rate, elapsed, eta);
-      if (n == total_) std::fputc('\n', stderr);
-    } else {
-      const std::size_t tenth = n * 10 / total_;
-      if (tenth > last_tenth_) {
-        last_tenth_ = tenth;
-        std::fprintf(stderr, "sweep: %zu/%zu cases (%zu %%), %.2f cases/s, %.1f s, ETA %.1f s\n", shown, all,
-                     shown * 100 / all, rate, elapsed, eta);
-      }
+// The sweep's line after its n-th case of `total` (`before` more done already, counted in the
+// totals shown): on a terminal a bar redrawn in place, else a line at every tenth of the cases.
+void case_progress(const Progress& clock, std::size_t n, std::size_t total, std::size_t before, bool tty,
+                   std::size_t& last_tenth) {
+  const double elapsed = clock.elapsed();
+  const double rate = elapsed > 0 ? static_cast<double>(n) / elapsed : 0.0;
+  const double eta = Progress::eta(elapsed, static_cast<double>(n) / static_cast<double>(total));
+  const std::size_t all = before + total, shown = before + n;
+  if (tty) {
+    constexpr int kWidth = 30;
+    const int fill = static_cast<int>(kWidth * shown / all);
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu cases, %.2f cases/s, %.1f s, ETA %.1f s ", std::string(fill, '#').c_str(),
+                 std::string(kWidth - fill, '.').c_str(), shown, all, rate, elapsed, eta);
+    if (n == total) std::fputc('\n', stderr);
+  } else {
+    const std::size_t tenth = n * 10 / total;
+    if (tenth > last_tenth) {
+      last_tenth = tenth;
+      std::fprintf(stderr, "sweep: %zu/%zu cases (%zu %%), %.2f cases/s, %.1f s, ETA %.1f s\n", shown, all,
+                   shown * 100 / all, rate, elapsed, eta);
     }
-    std::fflush(stderr);
   }
-
- private:
-  std::size_t total_, before_;
-  bool enabled_, tty_;
-  std::size_t last_tenth_ = 0;
-  std::chrono::steady_clock::time_point start_;
-};
+  std::fflush(stderr);
+}
 
 }  // namespace
 
@@ -428,8 +417,9 @@ SweepReport run_sweep_in(const Sweep& sweep, const fs::path& out, const SweepRun
                  rep.skipped_failed ? (", " + std::to_string(rep.skipped_failed) +
                                        " of them failed before: --retry-failed runs them again").c_str()
                                     : "");
-  Progress bar(todo.size(), o.progress, mine.size() - todo.size());
-  std::size_t done = 0;
+  const Progress clock;  // (the lines come per case, not per interval)
+  const bool tty = isatty(STDERR_FILENO) == 1;
+  std::size_t done = 0, last_tenth = 0;
   // each case in a worker process (isolation.hpp): it writes its own case file; a crash, exit or
   // time-out is written here, as the case's failure
   run_isolated(
@@ -457,7 +447,8 @@ SweepReport run_sweep_in(const Sweep& sweep, const fs::path& out, const SweepRun
       },
       [&](std::size_t, const std::string&) {
         rep.ran += 1;
-        bar.done(++done);
+        ++done;
+        if (o.progress) case_progress(clock, done, todo.size(), mine.size() - todo.size(), tty, last_tenth);
       });
   records = dir.read_cases();
   for (const std::size_t i : todo) {
