@@ -1,7 +1,7 @@
 // BM_KinematicCase/<solver>/<path>: one whole sweep case, the paper's 60 s kinematic
 // figure-eight (scenarios/figure8.yaml: 2 s approach + 60 s at Δt = 1 ms) with trace: none, as a
-// sweep worker runs it (run_kinematic, the model compiled once). Time per case; cases per
-// CPU-second = 1 / (cpu_time in s). /chain is the default loop; /mujoco computes its kinematics
+// sweep worker runs it (run_kinematic, the model compiled once). Time per case; the counter
+// cases_per_cpu_s = 1 / (cpu_time in s). /chain is the default loop; /mujoco computes its kinematics
 // with mj_kinematics and ½θ̇ᵀM(θ)θ̇ from mj_crb every step, as before issues 14 and 11 (same
 // metrics to rounding): the before/after of issue 11's throughput in one run.
 #include <benchmark/benchmark.h>
@@ -24,6 +24,7 @@ void BM_KinematicCase(benchmark::State& state, const std::string& solver, Kinema
     benchmark::DoNotOptimize(ke);
   }
   state.counters["mean_ke_true_J"] = ke;  // the same to rounding on both paths
+  state.counters["cases_per_cpu_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 BENCHMARK_CAPTURE(BM_KinematicCase, qp-pdnn/chain, "qp-pdnn", Kinematics::chain)->Unit(benchmark::kMillisecond);
