@@ -338,7 +338,8 @@ def _postures(D, Sweep, metrics):
 
 
 def _clause_counts(verdicts, c):
-    """{clause: in how many postures it failed} for candidate c (verdicts: robust_on per posture)."""
+    """"clause (count), ..." for candidate c: each failed clause with the number of postures it
+    failed in, most first ("-" if none; verdicts: robust_on per posture)."""
     counts = {}
     for v in verdicts:
         for w in v.get(c, []):

@@ -208,6 +208,9 @@ void design_wrist(PlacedPath& path, const RobotModel& model, int site, const Pla
     path.posture_params.push_back(keys);
     path.posture_orientation.push_back(turn);
   }
+  if (kept.size() < path.postures.size())
+    path.note += std::string(path.note.empty() ? "" : "; ") + std::to_string(path.postures.size() - kept.size()) +
+                 " start postures dropped: no wrist joint has 0.5 rad of its range on both sides of an alignment (0 or ±π)";
   path.postures = kept;
 }
 
